@@ -70,8 +70,9 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
   if (settings_.maxDuration <= 0.0) settings_.maxDuration = guessedDuration() * 3.0;
   if (!(settings_.minDuration < settings_.maxDuration))
     throw Error("gait problem: the minimum half-cycle duration must be below the maximum");
-  for (int j = 0; j < n_; ++j)
-    if (model.coordinate(j).floatingBase) baseNode_ = j;
+  // The base link's node: the last node of the floating-base chain.
+  for (int i = 0; i < model.tree().size(); ++i)
+    if (model.coordinate(model.tree().nodeCoordinate(i)).floatingBase) baseNode_ = i;
   if ((!settings_.midlineGoals.empty() || !settings_.footSeparations.empty()) && baseNode_ < 0)
     throw Error("gait problem: midline goals and foot separations need a floating base");
   for (const MidlineGoal& g : settings_.midlineGoals) {
@@ -95,10 +96,13 @@ Eigen::VectorXd GaitProblem::standingPosture() const {
   int vertical = -1;
   multibody::TreeData data(model().tree());
   multibody::forwardKinematics(model().tree(), data, q);
+  auto groundAxis = [&](int coordinate) -> Eigen::Vector3d {
+    const int node = model().tree().coordinateNode(coordinate);
+    return data.rotation[node] * model().tree().node(node).axis;
+  };
   for (int j = 0; j < n_; ++j) {
     const Coordinate& c = model().coordinate(j);
-    if (c.floatingBase && c.kind == AxisKind::Translation &&
-        std::abs((data.rotation[j] * model().tree().node(j).axis).y()) > 0.99) {
+    if (c.floatingBase && c.kind == AxisKind::Translation && std::abs(groundAxis(j).y()) > 0.99) {
       vertical = j;
       break;
     }
@@ -108,7 +112,7 @@ Eigen::VectorXd GaitProblem::standingPosture() const {
   for (const auto& c : dynamics_.contacts())
     clearance = std::min(clearance, multibody::stationPosition(data, c.center).y() - c.parameters.radius -
                                         c.parameters.groundHeight);
-  const double axisY = (data.rotation[vertical] * model().tree().node(vertical).axis).y();
+  const double axisY = groundAxis(vertical).y();
   q[vertical] -= clearance / axisY;
   return q;
 }
@@ -119,10 +123,11 @@ double GaitProblem::hipHeight() const {
   multibody::TreeData data(model().tree());
   multibody::forwardKinematics(model().tree(), data, standingPosture());
   double h = 0.0;
-  for (int i = 0; i < n_; ++i) {
-    const int p = model().tree().node(i).parent;
-    if (p >= 0 && model().coordinate(p).floatingBase && !model().coordinate(i).floatingBase)
-      h = std::max(h, data.position[i].y() - model().spec().groundPlane.height);
+  const auto& tree = model().tree();
+  auto isBase = [&](int node) { return model().coordinate(tree.nodeCoordinate(node)).floatingBase; };
+  for (int i = 0; i < tree.size(); ++i) {
+    const int p = tree.node(i).parent;
+    if (p >= 0 && isBase(p) && !isBase(i)) h = std::max(h, data.position[i].y() - model().spec().groundPlane.height);
   }
   if (!(h > 0.0))
     throw Error("gait problem: model " + model().name() +
@@ -270,8 +275,9 @@ void GaitProblem::declarePathConstraints() {
                                       ocp::Bounds(settings_.footSeparations[k].minimum, kInf));
     std::vector<int> entries(n_, -1);
     for (int c = 0; c < n_; ++c) {
-      const bool moves = tree.isAncestorOrSelf(c, separation_[k].first.node) ||
-                         tree.isAncestorOrSelf(c, separation_[k].second.node) || tree.isAncestorOrSelf(c, baseNode_);
+      const bool moves = tree.coordinateMovesNode(c, separation_[k].first.node) ||
+                         tree.coordinateMovesNode(c, separation_[k].second.node) ||
+                         tree.coordinateMovesNode(c, baseNode_);
       if (moves) entries[c] = g.add(row, nodeX(qState(c)));
     }
     separationQ_.push_back(entries);
@@ -293,7 +299,7 @@ double GaitProblem::lateralOffset(const multibody::TreeData& data, const multibo
     *grad = (Jp - Jo).transpose() * e;
     // The axis turns with the base: de/dq_k = omega_k x e.
     for (int k = baseNode_; k >= 0; k = tree.node(k).parent)
-      (*grad)[k] += (p - o).dot(data.subspace[k].head<3>().cross(e));
+      (*grad)[tree.nodeCoordinate(k)] += data.couplingSlope[k] * (p - o).dot(data.subspace[k].head<3>().cross(e));
   }
   return d;
 }
@@ -328,8 +334,8 @@ void GaitProblem::declareIntegrals() {
     LMidlineQ_.assign(n_, -1);
     const auto& tree = model().tree();
     for (int c = 0; c < n_; ++c) {
-      bool moves = tree.isAncestorOrSelf(c, baseNode_);
-      for (const LateralPoint& lp : midline_) moves = moves || tree.isAncestorOrSelf(c, lp.station.node);
+      bool moves = tree.coordinateMovesNode(c, baseNode_);
+      for (const LateralPoint& lp : midline_) moves = moves || tree.coordinateMovesNode(c, lp.station.node);
       if (moves) LMidlineQ_[c] = L.add(intMidline_, nodeX(qState(c)));
     }
   }
@@ -635,10 +641,12 @@ ocp::Trajectory GaitProblem::coldStart() const {
   std::vector<std::pair<int, double>> swing;  // (coordinate, sign)
   for (int j = 0; j < n_; ++j) {
     const Coordinate& c = model().coordinate(j);
-    const int parent = model().tree().node(j).parent;
-    const bool belowBase = parent >= 0 && model().coordinate(parent).floatingBase && !c.floatingBase;
+    const auto& tree = model().tree();
+    const int node = tree.coordinateNode(j);
+    const int parent = tree.node(node).parent;
+    const bool belowBase = parent >= 0 && model().coordinate(tree.nodeCoordinate(parent)).floatingBase && !c.floatingBase;
     if (!belowBase || c.mirror == j || c.kind != AxisKind::Rotation) continue;
-    if (std::abs(model().tree().node(j).axis.z()) < 0.9) continue;
+    if (std::abs(tree.node(node).axis.z()) < 0.9) continue;
     const bool right = text::endsWith(c.name, "_r");
     swing.push_back({j, right ? 1.0 : -1.0});
   }

@@ -312,7 +312,7 @@ Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> MusculoskeletalDynamics::ske
 Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> MusculoskeletalDynamics::skeletalPatternQddot() const {
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> p(n_, n_);
   for (int j = 0; j < n_; ++j)
-    for (int k = 0; k < n_; ++k) p(j, k) = model_->tree().onSameBranch(j, k);
+    for (int k = 0; k < n_; ++k) p(j, k) = model_->tree().coordinatesOnSameBranch(j, k);
   return p;
 }
 

@@ -9,12 +9,12 @@
 namespace predgait::geometry {
 
 namespace {
-// Nodes on the tree path between nodes a and b: the ancestors of either that
-// are not ancestors of both.
-void addNodesBetween(const multibody::KinematicTree& tree, int a, int b, std::set<int>& out) {
+// Coordinates of the nodes on the tree path between nodes a and b (the
+// ancestors of either that are not ancestors of both).
+void addCoordinatesBetween(const multibody::KinematicTree& tree, int a, int b, std::set<int>& out) {
   auto isCommon = [&](int k) { return k >= 0 && tree.isAncestorOrSelf(k, a) && tree.isAncestorOrSelf(k, b); };
-  for (int k = a; k >= 0 && !isCommon(k); k = tree.node(k).parent) out.insert(k);
-  for (int k = b; k >= 0 && !isCommon(k); k = tree.node(k).parent) out.insert(k);
+  for (int k = a; k >= 0 && !isCommon(k); k = tree.node(k).parent) out.insert(tree.nodeCoordinate(k));
+  for (int k = b; k >= 0 && !isCommon(k); k = tree.node(k).parent) out.insert(tree.nodeCoordinate(k));
 }
 
 int coordinateIndex(const Model& model, const MuscleSpec& muscle, const std::string& name) {
@@ -95,7 +95,7 @@ MusclePath musclePath(const Model& model, int muscle) {
   // conditional (and inactive).
   for (size_t i = 0; i < path.points.size(); ++i)
     for (size_t j = i + 1; j < path.points.size(); ++j) {
-      addNodesBetween(model.tree(), path.points[i].station.node, path.points[j].station.node, spanned);
+      addCoordinatesBetween(model.tree(), path.points[i].station.node, path.points[j].station.node, spanned);
       if (path.points[j].conditionCoordinate < 0) break;
     }
   path.spannedCoordinates.assign(spanned.begin(), spanned.end());

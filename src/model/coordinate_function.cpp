@@ -114,13 +114,14 @@ void CoordinateFunction::fitSimmSpline() {
 FunctionValue CoordinateFunction::evaluate(double x) const {
   switch (kind_) {
     case Kind::Constant:
-      return {parameters_[0], 0.0, 0.0};
+      return {parameters_[0], 0.0, 0.0, 0.0};
     case Kind::Linear:
-      return {parameters_[0] * x + parameters_[1], parameters_[0], 0.0};
+      return {parameters_[0] * x + parameters_[1], parameters_[0], 0.0, 0.0};
     case Kind::Polynomial: {
-      // Horner for the value and both derivatives at once.
+      // Horner for the value and the derivatives at once.
       FunctionValue out;
       for (double c : parameters_) {
+        out.third = out.third * x + 3.0 * out.second;
         out.second = out.second * x + 2.0 * out.first;
         out.first = out.first * x + out.value;
         out.value = out.value * x + c;
@@ -130,15 +131,15 @@ FunctionValue CoordinateFunction::evaluate(double x) const {
     case Kind::Multiplier: {
       FunctionValue out = inner_->evaluate(x);
       const double s = parameters_[0];
-      return {s * out.value, s * out.first, s * out.second};
+      return {s * out.value, s * out.first, s * out.second, s * out.third};
     }
     case Kind::SimmSpline: {
       const int n = static_cast<int>(x_.size());
       // Outside the knots: the straight continuation of the end slopes.
-      if (x < x_[0]) return {y_[0] + (x - x_[0]) * b_[0], b_[0], 0.0};
-      if (x > x_[n - 1]) return {y_[n - 1] + (x - x_[n - 1]) * b_[n - 1], b_[n - 1], 0.0};
-      if (std::abs(x - x_[0]) <= kRoundoff) return {y_[0], b_[0], 2.0 * c_[0]};
-      if (std::abs(x - x_[n - 1]) <= kRoundoff) return {y_[n - 1], b_[n - 1], 2.0 * c_[n - 1]};
+      if (x < x_[0]) return {y_[0] + (x - x_[0]) * b_[0], b_[0], 0.0, 0.0};
+      if (x > x_[n - 1]) return {y_[n - 1] + (x - x_[n - 1]) * b_[n - 1], b_[n - 1], 0.0, 0.0};
+      if (std::abs(x - x_[0]) <= kRoundoff) return {y_[0], b_[0], 2.0 * c_[0], 6.0 * d_[0]};
+      if (std::abs(x - x_[n - 1]) <= kRoundoff) return {y_[n - 1], b_[n - 1], 2.0 * c_[n - 1], 6.0 * d_[n - 1]};
       int k = 0;
       if (n > 2) {
         // The interval [x_k, x_(k+1)] holding x.
@@ -147,7 +148,7 @@ FunctionValue CoordinateFunction::evaluate(double x) const {
       }
       const double t = x - x_[k];
       return {y_[k] + t * (b_[k] + t * (c_[k] + t * d_[k])), b_[k] + t * (2.0 * c_[k] + 3.0 * t * d_[k]),
-              2.0 * c_[k] + 6.0 * t * d_[k]};
+              2.0 * c_[k] + 6.0 * t * d_[k], 6.0 * d_[k]};
     }
   }
   return {};

@@ -77,6 +77,7 @@ void Model::buildTree() {
 
   std::vector<multibody::TreeNode> nodes;
   std::vector<MassSum> massOfNode;
+  std::vector<std::pair<int, std::string>> coupledNodes;  // node, coordinate name
   bodies_.clear();
   Body ground;
   ground.name = s.groundLink;
@@ -118,8 +119,17 @@ void Model::buildTree() {
               }
               node.axis = axis.direction.normalized();
               parent = static_cast<int>(nodes.size());
-              nodes.push_back(node);
               massOfNode.emplace_back();
+              if (axis.function) {
+                // A coupled axis: its coordinate is numbered once every direct axis is.
+                node.name = joint->name + ":" + axis.coordinate + ":" + std::to_string(a);
+                node.coupling = std::make_shared<const CoordinateFunction>(*axis.function);
+                coupledNodes.emplace_back(static_cast<int>(nodes.size()), axis.coordinate);
+                nodes.push_back(node);
+                continue;
+              }
+              node.coordinate = static_cast<int>(coordinates_.size());
+              nodes.push_back(node);
               Coordinate c;
               c.name = axis.coordinate;
               c.kind = axis.kind;
@@ -137,6 +147,12 @@ void Model::buildTree() {
       };
   visit(s.groundLink, -1, RigidTransform());
   for (size_t i = 0; i < nodes.size(); ++i) massOfNode[i].storeIn(nodes[i]);
+  for (const auto& [node, coordinate] : coupledNodes) {
+    nodes[node].coordinate = findCoordinate(coordinate);
+    if (nodes[node].coordinate < 0)
+      throw InputError({s.file, 0}, "joint axis " + nodes[node].name,
+                       "follows coordinate \"" + coordinate + "\", which no axis drives directly");
+  }
   tree_ = std::make_shared<const multibody::KinematicTree>(std::move(nodes), s.gravity);
 
   for (Coordinate& c : coordinates_) {
@@ -159,7 +175,8 @@ void Model::buildMirrorMap() {
   multibody::TreeData data(*tree_);
   multibody::forwardKinematics(*tree_, data, defaultCoordinates());
   const Eigen::Vector3d reflect(1.0, 1.0, -1.0);
-  auto groundAxis = [&](int i) -> Eigen::Vector3d {
+  auto groundAxis = [&](int coordinate) -> Eigen::Vector3d {
+    const int i = tree_->coordinateNode(coordinate);
     return data.rotation[i] * tree_->node(i).axis;
   };
 

@@ -41,7 +41,8 @@ constexpr double kHalfPi = 1.5707963267948966;
 
 // Where each extension element may appear (the names of its possible parents).
 const std::map<std::string, std::vector<std::string>, std::less<>>& extensionPlacement() {
-  static const std::vector<std::string> functionParents = {"predgait:location", "predgait:multiplier"};
+  static const std::vector<std::string> functionParents = {"predgait:location", "predgait:multiplier",
+                                                           "predgait:axis"};
   static const std::map<std::string, std::vector<std::string>, std::less<>> placement = {
       {"predgait:axis", {"joint"}},
       {"predgait:coordinate", {"robot"}},
@@ -576,7 +577,6 @@ private:
       if (extAxes.size() > 6) fail(extAxes[6], "a joint has at most 6 axes");
       for (const XMLElement* a : extAxes) {
         allowAttributes(a, {"type", "xyz", "coordinate"});
-        allowChildren(a, {});
         std::string kind(trim(requiredAttribute(a, "type")));
         if (kind != "rotation" && kind != "translation")
           fail(a, "type=" + inQuotes(kind) + " must be \"rotation\" or \"translation\"");
@@ -585,8 +585,11 @@ private:
         axis.direction = unitAxis(a, requiredVector(a, "xyz"));
         axis.coordinate = requiredName(a, "coordinate");
         axis.where = where(a);
+        // A function child couples the axis to a coordinate another axis drives.
+        if (a->FirstChildElement()) axis.function = onlyFunction(a);
         checkAxisIndependence(a, joint.axes, axis);
         joint.axes.push_back(axis);
+        if (axis.isCoupled()) continue;
         PendingCoordinate c;
         c.spec.name = axis.coordinate;
         c.spec.kind = axis.kind;
@@ -594,6 +597,17 @@ private:
         c.spec.where = where(a);
         c.definedAt = a;
         addCoordinate(std::move(c));
+      }
+      for (size_t i = 0; i < joint.axes.size(); ++i) {
+        const AxisSpec& axis = joint.axes[i];
+        if (!axis.isCoupled()) continue;
+        const bool driven = std::any_of(joint.axes.begin(), joint.axes.end(), [&](const AxisSpec& other) {
+          return !other.isCoupled() && other.coordinate == axis.coordinate;
+        });
+        if (!driven)
+          fail(extAxes[i], "the axis follows coordinate " + inQuotes(axis.coordinate) +
+                               " through a function, but no axis of joint " + inQuotes(joint.name) +
+                               " is driven by it directly (give one <predgait:axis> without a function for it)");
       }
     }
     jointIndex_[joint.name] = spec_.joints.size();

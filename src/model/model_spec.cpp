@@ -22,7 +22,11 @@ const CoordinateSpec* ModelSpec::findCoordinate(const std::string& n) const {
   return findByName(coordinates, n);
 }
 
-std::string axisRedundancy(const std::vector<AxisSpec>& before, const AxisSpec& axis) {
+std::string axisRedundancy(const std::vector<AxisSpec>& all, const AxisSpec& axis) {
+  if (axis.isCoupled()) return "";
+  std::vector<AxisSpec> before;
+  for (const AxisSpec& a : all)
+    if (!a.isCoupled()) before.push_back(a);
   if (before.empty()) return "";
   if (axis.kind == AxisKind::Rotation) {
     const AxisSpec& last = before.back();

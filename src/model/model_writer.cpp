@@ -142,6 +142,7 @@ private:
         attr("type", axis.kind == AxisKind::Rotation ? "rotation" : "translation");
         attr("xyz", vec(axis.direction));
         attr("coordinate", axis.coordinate);
+        if (axis.function) writeFunction(*axis.function);
         out_.CloseElement();
       }
     }

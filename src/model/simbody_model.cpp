@@ -38,12 +38,36 @@ SimTK::Force::Gravity makeGravity(SimTK::GeneralForceSubsystem& forces, SimTK::S
   return SimTK::Force::Gravity(forces, matter, direction, magnitude);
 }
 
+// The holonomic constraint s - f(q) = 0 that ties a coupled axis's mobility
+// s to its coordinate's q (arguments: s, q).
+class AxisCoupling : public SimTK::Function {
+public:
+  explicit AxisCoupling(CoordinateFunction f) : f_(std::move(f)) {}
+  SimTK::Real calcValue(const SimTK::Vector& x) const override { return x[0] - f_.value(x[1]); }
+  SimTK::Real calcDerivative(const SimTK::Array_<int>& components, const SimTK::Vector& x) const override {
+    const FunctionValue f = f_.evaluate(x[1]);
+    // Only the first derivative in s is non-zero; the rest are in q alone.
+    if (components.size() == 1) return components[0] == 0 ? 1.0 : -f.first;
+    for (int c : components)
+      if (c != 1) return 0.0;
+    if (components.size() == 2) return -f.second;
+    if (components.size() == 3) return -f.third;
+    return 0.0;
+  }
+  int getArgumentSize() const override { return 2; }
+  int getMaxDerivativeOrder() const override { return 3; }
+
+private:
+  CoordinateFunction f_;
+};
+
 }  // namespace
 
 SimbodyModel::SimbodyModel(const Model& model)
     : matter_(system_),
       forces_(system_),
       gravity_(makeGravity(forces_, matter_, model.spec().gravity)),
+      tree_(&model.tree()),
       numCoordinates_(model.numCoordinates()) {
   const ModelSpec& s = model.spec();
   std::map<std::string, std::vector<const JointSpec*>> childJoints;
@@ -51,6 +75,8 @@ SimbodyModel::SimbodyModel(const Model& model)
   std::map<std::string, SimTK::MobilizedBodyIndex> bodyOfLink;
   bodyOfLink[s.groundLink] = SimTK::GroundIndex;
   std::map<std::string, SimTK::MobilizedBodyIndex> bodyOfCoordinate;
+  // Mobilized bodies in the tree's node order (the same depth-first visit).
+  std::vector<SimTK::MobilizedBodyIndex> bodyOfNode;
 
   // The same depth-first order as Model's tree, so mobilized bodies are
   // created parent first.
@@ -83,7 +109,8 @@ SimbodyModel::SimbodyModel(const Model& model)
                                                 SimTK::Transform(align));
             index = slider.getMobilizedBodyIndex();
           }
-          bodyOfCoordinate[axis.coordinate] = index;
+          if (!axis.isCoupled()) bodyOfCoordinate[axis.coordinate] = index;
+          bodyOfNode.push_back(index);
           parent = matter_.updMobilizedBody(index);
           inParent = SimTK::Transform();
         }
@@ -95,6 +122,17 @@ SimbodyModel::SimbodyModel(const Model& model)
   visit(s.groundLink);
   for (const Coordinate& c : model.coordinates()) coordinateBodies_.push_back(bodyOfCoordinate.at(c.name));
   for (const Body& b : model.bodies()) linkBodies_.push_back(bodyOfLink.at(b.name));
+  nodeBodies_ = std::move(bodyOfNode);
+  // Coupled axes: their own mobilities, held to f(q) by constraints (as
+  // OpenSim's CoordinateCouplerConstraint would; predgait's tree eliminates them).
+  for (int k = 0; k < model.tree().size(); ++k) {
+    const multibody::TreeNode& node = model.tree().node(k);
+    if (!node.coupling) continue;
+    const std::vector<SimTK::MobilizedBodyIndex> bodies = {nodeBodies_.at(k),
+                                                           coordinateBodies_.at(node.coordinate)};
+    const std::vector<SimTK::MobilizerQIndex> which = {SimTK::MobilizerQIndex(0), SimTK::MobilizerQIndex(0)};
+    SimTK::Constraint::CoordinateCoupler(matter_, new AxisCoupling(*node.coupling), bodies, which);
+  }
   addContactsAndPassiveForces(model);
   system_.realizeTopology();
 }
@@ -158,26 +196,32 @@ const SimTK::MobilizedBody& SimbodyModel::linkBody(int b) const {
 
 SimTK::State SimbodyModel::makeState(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
   SimTK::State state = system_.getDefaultState();
-  for (int i = 0; i < numCoordinates_; ++i) {
-    coordinateBody(i).setOneQ(state, 0, q[i]);
-    coordinateBody(i).setOneU(state, 0, qdot[i]);
+  for (int k = 0; k < tree_->size(); ++k) {
+    const multibody::TreeNode& node = tree_->node(k);
+    const int c = tree_->nodeCoordinate(k);
+    // A coupled axis starts on its constraint: s = f(q), sdot = f'(q) qdot.
+    const FunctionValue f = node.coupling ? node.coupling->evaluate(q[c]) : FunctionValue{q[c], 1.0, 0.0, 0.0};
+    nodeBody(k).setOneQ(state, 0, f.value);
+    nodeBody(k).setOneU(state, 0, f.first * qdot[c]);
   }
   system_.realize(state, SimTK::Stage::Velocity);
   return state;
 }
 
+const SimTK::MobilizedBody& SimbodyModel::nodeBody(int k) const { return matter_.getMobilizedBody(nodeBodies_.at(k)); }
+
 SimTK::Vector_<SimTK::SpatialVec> SimbodyModel::appliedBodyForces(const SimTK::State& state,
                                                                   const multibody::ExternalLoads& loads) const {
-  SimTK::Vector_<SimTK::SpatialVec> bodyForces = gravity_.getBodyForces(state);
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
   // Tree node frames coincide with the frames of their mobilized bodies.
   for (const multibody::StationForce& f : loads.forces) {
     if (f.station.node < 0) continue;
-    matter_.addInStationForce(state, coordinateBodies_.at(f.station.node), toSimTK(f.station.point),
-                              toSimTK(f.force), bodyForces);
+    matter_.addInStationForce(state, nodeBodies_.at(f.station.node), toSimTK(f.station.point), toSimTK(f.force),
+                              bodyForces);
   }
   for (const multibody::NodeCouple& c : loads.couples) {
     if (c.node < 0) continue;
-    matter_.addInBodyTorque(state, coordinateBodies_.at(c.node), toSimTK(c.moment), bodyForces);
+    matter_.addInBodyTorque(state, nodeBodies_.at(c.node), toSimTK(c.moment), bodyForces);
   }
   return bodyForces;
 }
@@ -187,26 +231,63 @@ Eigen::VectorXd SimbodyModel::inverseDynamics(const Eigen::VectorXd& q, const Ei
                                               const multibody::ExternalLoads& loads) const {
   const SimTK::State state = makeState(q, qdot);
   SimTK::Vector udot(state.getNU(), 0.0);
-  for (int i = 0; i < numCoordinates_; ++i) coordinateBody(i).updOneFromUPartition(state, 0, udot) = qddot[i];
+  for (int k = 0; k < tree_->size(); ++k) {
+    const multibody::TreeNode& node = tree_->node(k);
+    const int c = tree_->nodeCoordinate(k);
+    const FunctionValue f = node.coupling ? node.coupling->evaluate(q[c]) : FunctionValue{q[c], 1.0, 0.0, 0.0};
+    nodeBody(k).updOneFromUPartition(state, 0, udot) = f.first * qddot[c] + f.second * qdot[c] * qdot[c];
+  }
   const SimTK::Vector mobilityForces(state.getNU(), 0.0);
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces = appliedBodyForces(state, loads);
+  bodyForces += gravity_.getBodyForces(state);
   SimTK::Vector residual;
-  matter_.calcResidualForceIgnoringConstraints(state, mobilityForces, appliedBodyForces(state, loads), udot,
-                                               residual);
-  Eigen::VectorXd out(numCoordinates_);
-  for (int i = 0; i < numCoordinates_; ++i) out[i] = coordinateBody(i).getOneFromUPartition(state, 0, residual);
+  matter_.calcResidualForceIgnoringConstraints(state, mobilityForces, bodyForces, udot, residual);
+  // Virtual work: a coupled mobility's force acts on its coordinate through f'.
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(numCoordinates_);
+  for (int k = 0; k < tree_->size(); ++k) {
+    const multibody::TreeNode& node = tree_->node(k);
+    const int c = tree_->nodeCoordinate(k);
+    const double slope = node.coupling ? node.coupling->evaluate(q[c]).first : 1.0;
+    out[c] += slope * nodeBody(k).getOneFromUPartition(state, 0, residual);
+  }
   return out;
 }
 
 Eigen::VectorXd SimbodyModel::forwardDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                                               const Eigen::VectorXd& tau,
                                               const multibody::ExternalLoads& loads) const {
-  SimTK::State state = makeState(q, qdot);
+  const SimTK::State state = makeState(q, qdot);
   system_.realize(state, SimTK::Stage::Dynamics);
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces = appliedBodyForces(state, loads);
+  bodyForces += gravity_.getBodyForces(state);
   SimTK::Vector mobilityForces(state.getNU(), 0.0);
   for (int i = 0; i < numCoordinates_; ++i) coordinateBody(i).updOneFromUPartition(state, 0, mobilityForces) = tau[i];
-  SimTK::Vector udot;
-  SimTK::Vector_<SimTK::SpatialVec> A_GB;
-  matter_.calcAccelerationIgnoringConstraints(state, mobilityForces, appliedBodyForces(state, loads), udot, A_GB);
+  // The constrained equations from Simbody's own operators:
+  //   M udot + G^T lambda = f - c,   G udot = b,
+  // with f - c = -(residual at udot = 0) and b = -bias. Without coupled axes
+  // G is empty and this is M udot = f - c.
+  const int nu = state.getNU();
+  SimTK::Vector residual;
+  matter_.calcResidualForceIgnoringConstraints(state, mobilityForces, bodyForces, SimTK::Vector(nu, 0.0), residual);
+  SimTK::Matrix M, G;
+  matter_.calcM(state, M);
+  matter_.calcG(state, G);
+  SimTK::Vector bias;
+  matter_.calcBiasForAccelerationConstraints(state, bias);
+  const int m = G.nrow();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nu + m, nu + m);
+  Eigen::VectorXd rhs(nu + m);
+  for (int r = 0; r < nu; ++r) {
+    for (int c = 0; c < nu; ++c) K(r, c) = M(r, c);
+    rhs[r] = -residual[r];
+  }
+  for (int r = 0; r < m; ++r) {
+    for (int c = 0; c < nu; ++c) K(nu + r, c) = K(c, nu + r) = G(r, c);
+    rhs[nu + r] = -bias[r];
+  }
+  const Eigen::VectorXd solution = K.fullPivLu().solve(rhs);
+  SimTK::Vector udot(nu);
+  for (int r = 0; r < nu; ++r) udot[r] = solution[r];
   Eigen::VectorXd out(numCoordinates_);
   for (int i = 0; i < numCoordinates_; ++i) out[i] = coordinateBody(i).getOneFromUPartition(state, 0, udot);
   return out;

@@ -18,6 +18,14 @@ void subtractExternalLoads(const TreeData& data, const ExternalLoads& loads, std
     f[c.node].head<3>() -= c.moment;
   }
 }
+
+// Generalized forces of the coordinates from those of the nodes, by
+// virtual work: tau_c = sum over the nodes k that c drives of f'_k tau_k.
+void coordinateForces(const KinematicTree& tree, const TreeData& data, const Eigen::VectorXd& nodeTau,
+                      Eigen::VectorXd& tau) {
+  tau.setZero();
+  for (int k = 0; k < tree.size(); ++k) tau[tree.nodeCoordinate(k)] += data.couplingSlope[k] * nodeTau[k];
+}
 }  // namespace internal
 
 const Eigen::VectorXd& inverseDynamics(const KinematicTree& tree, TreeData& data,
@@ -33,11 +41,14 @@ const Eigen::VectorXd& inverseDynamics(const KinematicTree& tree, TreeData& data
   for (int i = n - 1; i >= 0; --i) {
     data.subtreeForce[i] = data.bodyForce[i];
   }
+  const bool coupled = tree.hasCoupledNodes();
+  Eigen::VectorXd& nodeTau = coupled ? data.nodeTau : data.tau;
   for (int i = n - 1; i >= 0; --i) {
     const int p = tree.node(i).parent;
     if (p >= 0) data.subtreeForce[p] += data.subtreeForce[i];
-    data.tau[i] = data.subspace[i].dot(data.subtreeForce[i]);
+    nodeTau[i] = data.subspace[i].dot(data.subtreeForce[i]);
   }
+  if (coupled) internal::coordinateForces(tree, data, data.nodeTau, data.tau);
   return data.tau;
 }
 

@@ -16,6 +16,8 @@ namespace predgait::multibody {
 
 namespace internal {
 void subtractExternalLoads(const TreeData& data, const ExternalLoads& loads, std::vector<Force>& f);
+void coordinateForces(const KinematicTree& tree, const TreeData& data, const Eigen::VectorXd& nodeTau,
+                      Eigen::VectorXd& tau);
 }
 
 namespace {
@@ -37,6 +39,39 @@ void accumulateLoadTerms(const TreeData& data, const ExternalLoads& loads, std::
     E[c.node].topRows<3>() -= skew(c.moment);
   }
 }
+
+// The chain rule from node to coordinate derivatives (docs/multibody.md,
+// "Coupled nodes"). With s = f(q), sdot = f' qdot, sddot = f' qddot + f'' qdot^2
+// and tau_q = F^T tau_s (F = ds/dq, one entry f'_k per node row):
+//   dtau_q/dq     = F^T (T_s F + T_sdot dsdot/dq + M_s dsddot/dq) + dF^T/dq tau_s
+//   dtau_q/dqdot  = F^T (T_sdot F + M_s dsddot/dqdot)
+//   dtau_q/dqddot = F^T M_s F.
+void applyCouplingChainRule(const KinematicTree& tree, TreeData& data, const Eigen::VectorXd& qdot,
+                            const Eigen::VectorXd& qddot) {
+  const int n = tree.size();
+  internal::coordinateForces(tree, data, data.nodeTau, data.tau);
+  data.dtau_dq.setZero();
+  data.dtau_dv.setZero();
+  data.massMatrix.setZero();
+  for (int k = 0; k < n; ++k) {
+    const int ck = tree.nodeCoordinate(k);
+    const double slope = data.couplingSlope[k];
+    const double slopeRate = data.couplingSlopeRate[k];  // d sdot_k/dq_ck
+    const double accelerationQ = data.couplingThird[k] * qdot[ck] * qdot[ck] + data.couplingCurvature[k] * qddot[ck];
+    for (int i = 0; i < n; ++i) {
+      const double m = data.nodeMassMatrix(i, k);
+      const double tv = data.nodeDtauDsdot(i, k);
+      const double tq = data.nodeDtauDs(i, k);
+      if (m == 0.0 && tv == 0.0 && tq == 0.0) continue;  // different branches
+      const int ci = tree.nodeCoordinate(i);
+      const double fi = data.couplingSlope[i];
+      data.dtau_dq(ci, ck) += fi * (tq * slope + tv * slopeRate + m * accelerationQ);
+      data.dtau_dv(ci, ck) += fi * (tv * slope + 2.0 * m * slopeRate);
+      data.massMatrix(ci, ck) += fi * m * slope;
+    }
+    data.dtau_dq(ck, ck) += data.couplingCurvature[k] * data.nodeTau[k];
+  }
+}
 }  // namespace
 
 void computeInverseDynamicsDerivatives(const KinematicTree& tree, TreeData& data,
@@ -44,6 +79,12 @@ void computeInverseDynamicsDerivatives(const KinematicTree& tree, TreeData& data
                                        const Eigen::VectorXd& qddot, const ExternalLoads& loads) {
   forwardKinematics(tree, data, q, qdot, qddot);
   const int n = tree.size();
+  // Node-level results; in a tree without coupled nodes they are the answer.
+  const bool coupled = tree.hasCoupledNodes();
+  Eigen::VectorXd& tau = coupled ? data.nodeTau : data.tau;
+  Eigen::MatrixXd& dtau_ds = coupled ? data.nodeDtauDs : data.dtau_dq;
+  Eigen::MatrixXd& dtau_dsdot = coupled ? data.nodeDtauDsdot : data.dtau_dv;
+  Eigen::MatrixXd& mass = coupled ? data.nodeMassMatrix : data.massMatrix;
   Motion groundAcceleration = Motion::Zero();
   groundAcceleration.tail<3>() = -tree.gravity();
 
@@ -65,7 +106,7 @@ void computeInverseDynamicsDerivatives(const KinematicTree& tree, TreeData& data
   // Backward sweep: subtree sums; tau.
   for (int i = n - 1; i >= 0; --i) {
     const int p = tree.node(i).parent;
-    data.tau[i] = data.subspace[i].dot(data.subtreeForce[i]);
+    tau[i] = data.subspace[i].dot(data.subtreeForce[i]);
     if (p < 0) continue;
     data.subtreeForce[p] += data.subtreeForce[i];
     data.subtreeMomentum[p] += data.subtreeMomentum[i];
@@ -106,24 +147,25 @@ void computeInverseDynamicsDerivatives(const KinematicTree& tree, TreeData& data
     Dv[i] = Icd * S + crossForce(S, h) - 2.0 * (Ic * u[i]);
   }
 
-  data.dtau_dq.setZero();
-  data.dtau_dv.setZero();
-  data.massMatrix.setZero();
+  dtau_ds.setZero();
+  dtau_dsdot.setZero();
+  mass.setZero();
   for (int j = 0; j < n; ++j) {
     const Motion zg = z[j] - g[j];
     for (int k = j; k >= 0; k = tree.node(k).parent) {
       const Motion& Sk = data.subspace[k];
       // Row j, column k, k an ancestor of j (or j itself).
-      data.dtau_dq(j, k) = -y[j].dot(alpha[k]) - zg.dot(u[k]) + e[j].dot(Sk.head<3>());
-      data.dtau_dv(j, k) = zg.dot(Sk) - 2.0 * y[j].dot(u[k]);
-      data.massMatrix(j, k) = y[j].dot(Sk);
+      dtau_ds(j, k) = -y[j].dot(alpha[k]) - zg.dot(u[k]) + e[j].dot(Sk.head<3>());
+      dtau_dsdot(j, k) = zg.dot(Sk) - 2.0 * y[j].dot(u[k]);
+      mass(j, k) = y[j].dot(Sk);
       if (k == j) continue;
       // Row k, column j, j a strict descendant of k.
-      data.dtau_dq(k, j) = Sk.dot(Dq[j]);
-      data.dtau_dv(k, j) = Sk.dot(Dv[j]);
-      data.massMatrix(k, j) = data.massMatrix(j, k);
+      dtau_ds(k, j) = Sk.dot(Dq[j]);
+      dtau_dsdot(k, j) = Sk.dot(Dv[j]);
+      mass(k, j) = mass(j, k);
     }
   }
+  if (coupled) applyCouplingChainRule(tree, data, qdot, qddot);
 }
 
 }  // namespace predgait::multibody

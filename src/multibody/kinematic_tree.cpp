@@ -1,5 +1,7 @@
 #include "predgait/multibody/kinematic_tree.hpp"
 
+#include <algorithm>
+
 #include "predgait/core/error.hpp"
 
 namespace predgait::multibody {
@@ -30,6 +32,58 @@ KinematicTree::KinematicTree(std::vector<TreeNode> nodes, const Vector3& gravity
       if (a != i) throw Error("KinematicTree: subtree of " + nodes_[i].name + " is not contiguous");
     }
   }
+  buildCoordinateMap();
+}
+
+void KinematicTree::buildCoordinateMap() {
+  const int n = size();
+  const bool unnumbered = std::all_of(nodes_.begin(), nodes_.end(), [](const TreeNode& t) { return t.coordinate < 0; });
+  if (unnumbered)
+    for (int i = 0; i < n; ++i) {
+      if (nodes_[i].coupling) throw Error("KinematicTree: coupled node " + nodes_[i].name + " names no coordinate");
+      nodes_[i].coordinate = i;
+    }
+  int numCoordinates = 0;
+  for (const TreeNode& t : nodes_) {
+    if (t.coordinate < 0 || t.coordinate >= n)
+      throw Error("KinematicTree: node " + t.name + " has coordinate index " + std::to_string(t.coordinate));
+    numCoordinates = std::max(numCoordinates, t.coordinate + 1);
+  }
+  coordinateNode_.assign(numCoordinates, -1);
+  nodesOfCoordinate_.assign(numCoordinates, {});
+  for (int i = 0; i < n; ++i) {
+    const TreeNode& t = nodes_[i];
+    if (t.coupling) continue;
+    if (coordinateNode_[t.coordinate] >= 0)
+      throw Error("KinematicTree: coordinate " + std::to_string(t.coordinate) + " drives two nodes directly (" +
+                  nodes_[coordinateNode_[t.coordinate]].name + ", " + t.name + ")");
+    coordinateNode_[t.coordinate] = i;
+    nodesOfCoordinate_[t.coordinate].push_back(i);
+  }
+  for (int c = 0; c < numCoordinates; ++c)
+    if (coordinateNode_[c] < 0)
+      throw Error("KinematicTree: coordinate " + std::to_string(c) + " drives no node directly");
+  coupled_ = false;
+  for (int i = 0; i < n; ++i) {
+    if (nodes_[i].coupling) nodesOfCoordinate_[nodes_[i].coordinate].push_back(i);
+    coupled_ = coupled_ || nodes_[i].coupling || nodes_[i].coordinate != i;
+  }
+}
+
+bool KinematicTree::coordinateMovesNode(int c, int n) const {
+  if (n < 0) return false;
+  if (!coupled_) return isAncestorOrSelf(c, n);
+  for (int k : nodesOfCoordinate_[c])
+    if (isAncestorOrSelf(k, n)) return true;
+  return false;
+}
+
+bool KinematicTree::coordinatesOnSameBranch(int j, int k) const {
+  if (!coupled_) return onSameBranch(j, k);
+  for (int a : nodesOfCoordinate_[j])
+    for (int b : nodesOfCoordinate_[k])
+      if (onSameBranch(a, b)) return true;
+  return false;
 }
 
 double KinematicTree::totalMass() const {

@@ -17,7 +17,9 @@ void stationJacobian(const KinematicTree& tree, const TreeData& data, const Stat
   jacobian.setZero();
   if (s.node < 0) return;
   const Vector3 p = stationPosition(data, s);
-  for (int k = s.node; k >= 0; k = tree.node(k).parent) jacobian.col(k) = pointVelocity(data.subspace[k], p);
+  // Node k moves with coordinate c_k at the rate f'_k (1 unless coupled).
+  for (int k = s.node; k >= 0; k = tree.node(k).parent)
+    jacobian.col(tree.nodeCoordinate(k)) += data.couplingSlope[k] * pointVelocity(data.subspace[k], p);
 }
 
 namespace {
@@ -41,7 +43,9 @@ void stationVelocityJacobian(const KinematicTree& tree, const TreeData& data, co
     // the joints from k down add.
     const Motion dvb = nodeVelocityDerivative(tree, data, s.node, k);
     const Vector3 dp = pointVelocity(data.subspace[k], p);
-    dvdq.col(k) = dvb.tail<3>() + dvb.head<3>().cross(p) + vb.head<3>().cross(dp);
+    // A coupled node also changes its own rate f'_k qdot_c with q_c.
+    dvdq.col(tree.nodeCoordinate(k)) += data.couplingSlope[k] * (dvb.tail<3>() + dvb.head<3>().cross(p) + vb.head<3>().cross(dp)) +
+                                        data.couplingSlopeRate[k] * dp;
   }
 }
 
@@ -49,13 +53,15 @@ void nodeAngularVelocityJacobian(const KinematicTree& tree, const TreeData& data
                                  Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> domega_dq) {
   domega_dq.setZero();
   for (int k = node; k >= 0; k = tree.node(k).parent)
-    domega_dq.col(k) = nodeVelocityDerivative(tree, data, node, k).head<3>();
+    domega_dq.col(tree.nodeCoordinate(k)) += data.couplingSlope[k] * nodeVelocityDerivative(tree, data, node, k).head<3>() +
+                                             data.couplingSlopeRate[k] * data.subspace[k].head<3>();
 }
 
 void nodeRotationalJacobian(const KinematicTree& tree, const TreeData& data, int node,
                             Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> jacobian) {
   jacobian.setZero();
-  for (int k = node; k >= 0; k = tree.node(k).parent) jacobian.col(k) = data.subspace[k].head<3>();
+  for (int k = node; k >= 0; k = tree.node(k).parent)
+    jacobian.col(tree.nodeCoordinate(k)) += data.couplingSlope[k] * data.subspace[k].head<3>();
 }
 
 }  // namespace predgait::multibody

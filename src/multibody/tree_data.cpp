@@ -12,7 +12,17 @@ TreeData::TreeData(const KinematicTree& tree) {
   inertia.assign(n, Matrix6::Zero());
   bodyForce.assign(n, Force::Zero());
   subtreeForce.assign(n, Force::Zero());
-  tau = Eigen::VectorXd::Zero(n);
+  const int nq = tree.numCoordinates();
+  const int nc = tree.hasCoupledNodes() ? n : 0;  // node-level copies only where they differ
+  nodeValue = Eigen::VectorXd::Zero(nc);
+  nodeRate = Eigen::VectorXd::Zero(nc);
+  nodeAcceleration = Eigen::VectorXd::Zero(nc);
+  couplingSlope = Eigen::VectorXd::Ones(n);
+  couplingCurvature = Eigen::VectorXd::Zero(n);
+  couplingThird = Eigen::VectorXd::Zero(n);
+  couplingSlopeRate = Eigen::VectorXd::Zero(n);
+  tau = Eigen::VectorXd::Zero(nq);
+  nodeTau = Eigen::VectorXd::Zero(nc);
   subtreeInertia.assign(n, Matrix6::Zero());
   subtreeInertiaDot.assign(n, Matrix6::Zero());
   subtreeMomentum.assign(n, Force::Zero());
@@ -25,9 +35,12 @@ TreeData::TreeData(const KinematicTree& tree) {
   columnAccelerationCross.assign(n, Motion::Zero());
   columnForceDerivativeQ.assign(n, Force::Zero());
   columnForceDerivativeV.assign(n, Force::Zero());
-  dtau_dq = Eigen::MatrixXd::Zero(n, n);
-  dtau_dv = Eigen::MatrixXd::Zero(n, n);
-  massMatrix = Eigen::MatrixXd::Zero(n, n);
+  dtau_dq = Eigen::MatrixXd::Zero(nq, nq);
+  dtau_dv = Eigen::MatrixXd::Zero(nq, nq);
+  massMatrix = Eigen::MatrixXd::Zero(nq, nq);
+  nodeDtauDs = Eigen::MatrixXd::Zero(nc, nc);
+  nodeDtauDsdot = Eigen::MatrixXd::Zero(nc, nc);
+  nodeMassMatrix = Eigen::MatrixXd::Zero(nc, nc);
 }
 
 }  // namespace predgait::multibody

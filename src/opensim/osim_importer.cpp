@@ -112,6 +112,7 @@ struct JointOp {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
   std::string coordinate;  // empty: constant
   double value = 0.0;      // the constant displacement
+  std::optional<CoordinateFunction> function;  // set: a coupled axis, displacement = function(coordinate)
   const XMLElement* at = nullptr;
 };
 
@@ -658,7 +659,8 @@ private:
           if (op.coordinate.empty()) {
             pConst += op.value * op.direction;
           } else {
-            AxisSpec axis{AxisKind::Translation, op.direction, op.coordinate, SourceLocation{file_, op.at->GetLineNum()}};
+            AxisSpec axis{AxisKind::Translation, op.direction, op.coordinate, op.function,
+                          SourceLocation{file_, op.at->GetLineNum()}};
             addAxis(j, joint, axis, op.at);
           }
         } else {
@@ -667,7 +669,7 @@ private:
             C = C * Eigen::AngleAxisd(op.value, op.direction).toRotationMatrix();
           } else {
             // C R(a, q) = R(C a, q) C: constant rotations move to the end.
-            AxisSpec axis{AxisKind::Rotation, (C * op.direction).normalized(), op.coordinate,
+            AxisSpec axis{AxisKind::Rotation, (C * op.direction).normalized(), op.coordinate, op.function,
                           SourceLocation{file_, op.at->GetLineNum()}};
             addAxis(j, joint, axis, op.at);
           }
@@ -698,14 +700,10 @@ private:
   }
 
   void addAxis(const PendingJoint& j, JointSpec& joint, const AxisSpec& axis, const XMLElement* at) {
-    for (const AxisSpec& a : joint.axes)
-      if (a.coordinate == axis.coordinate)
-        unsupported(j.element, "coordinate " + inQuotes(axis.coordinate) +
-                                   " drives more than one axis of the joint (coupled axes cannot be represented)");
     const std::string problem = axisRedundancy(joint.axes, axis);
     if (!problem.empty()) fail(at, component(j.element), problem);
     joint.axes.push_back(axis);
-    axisOrder_.push_back(axis.coordinate);
+    if (!axis.isCoupled()) axisOrder_.push_back(axis.coordinate);
   }
 
   PendingJoint jointOps(const XMLElement* e) {
@@ -791,6 +789,26 @@ private:
     if (op.value != 0.0) j.ops.push_back(op);
   }
 
+  // A coupled axis: displacement = f(coordinate); a constant if the
+  // coordinate is locked.
+  void pushCoupledOp(PendingJoint& j, AxisKind kind, const Eigen::Vector3d& direction, const std::string& coordinate,
+                     const CoordinateFunction& f, const XMLElement* at) {
+    JointOp op;
+    op.kind = kind;
+    op.at = at;
+    const double n = direction.norm();
+    if (!(n > 1e-12)) fail(at, component(j.element), "an axis has zero length");
+    op.direction = direction / n;
+    if (isLocked(coordinate)) {
+      op.value = f.value(locked_.at(coordinate));
+      if (op.value != 0.0) j.ops.push_back(op);
+      return;
+    }
+    op.coordinate = coordinate;
+    op.function = f;
+    j.ops.push_back(op);
+  }
+
   void customJointOps(PendingJoint& j) {
     const XMLElement* st = child(j.element, "SpatialTransform");
     if (!st) fail(j.element, component(j.element), "a CustomJoint needs a <SpatialTransform>");
@@ -799,43 +817,76 @@ private:
       axes[nameOf(a)] = a;
     std::set<std::string> listed;
     for (const XMLElement* c : j.coordinates) listed.insert(nameOf(c));
-    std::set<std::string> used;
     // Simbody's FunctionBased mobilizer: translations in F, then the
     // rotations body-fixed in order.
+    struct AxisFunction {
+      const char* name;
+      const XMLElement* element;
+      AxisKind kind;
+      Eigen::Vector3d direction;
+      std::string coordinate;  // empty: constant
+      const XMLElement* function;
+      std::optional<CoordinateFunction> f;
+      std::optional<std::pair<double, double>> form;  // slope, intercept if affine
+    };
+    std::vector<AxisFunction> transforms;
     for (const char* name : {"translation1", "translation2", "translation3", "rotation1", "rotation2", "rotation3"}) {
       const auto it = axes.find(name);
       if (it == axes.end()) continue;
-      const XMLElement* a = it->second;
-      const AxisKind kind = name[0] == 't' ? AxisKind::Translation : AxisKind::Rotation;
+      AxisFunction t{name, it->second, name[0] == 't' ? AxisKind::Translation : AxisKind::Rotation, {}, {}, nullptr, {}, {}};
+      const XMLElement* a = t.element;
       const std::string_view names = child(a, "coordinates") ? textOf(child(a, "coordinates")) : std::string_view();
       const std::vector<std::string_view> coords = text::splitWhitespace(names);
       const XMLElement* axisElement = child(a, "axis");
       if (!axisElement) fail(a, component(j.element), "TransformAxis " + inQuotes(name) + " needs an <axis>");
-      const Eigen::Vector3d direction = vector3(axisElement);
-      const XMLElement* f = functionProperty(a, "function");
+      t.direction = vector3(axisElement);
+      t.function = functionProperty(a, "function");
       if (coords.size() > 1)
         unsupported(j.element, "TransformAxis " + inQuotes(name) + " is a function of several coordinates");
-      const std::string coordinate = coords.empty() ? std::string() : std::string(coords[0]);
-      if (!coordinate.empty() && !listed.count(coordinate))
-        fail(a, component(j.element), "TransformAxis " + inQuotes(name) + " names coordinate " + inQuotes(coordinate) +
-                                          ", which is not among the joint's <coordinates>");
-      double slope = coordinate.empty() ? 0.0 : 1.0, intercept = 0.0;  // no function: the coordinate itself
-      if (f) {
-        const CoordinateFunction fn = function(f, component(j.element));
-        const auto form = affine(fn);
-        if (!form || (!coordinate.empty() && form->first != 0.0 && std::abs(std::abs(form->first) - 1.0) > 1e-12)) {
-          const std::string how = !form ? "a " + std::string(f->Name()) + " (nonlinear)"
-                                        : "a " + std::string(f->Name()) + " of slope " + text::shortNumber(form->first);
-          fail(f, component(j.element),
-               "not supported: TransformAxis " + inQuotes(name) + " is driven by " + how + " of coordinate " +
-                   inQuotes(coordinate) +
-                   "; predgait's joint axes move with slope +1 or -1 of one coordinate, or are constant");
-        }
-        slope = coordinate.empty() ? 0.0 : form->first;
-        intercept = form->second;
+      t.coordinate = coords.empty() ? std::string() : std::string(coords[0]);
+      if (!t.coordinate.empty() && !listed.count(t.coordinate))
+        fail(a, component(j.element), "TransformAxis " + inQuotes(name) + " names coordinate " +
+                                          inQuotes(t.coordinate) + ", which is not among the joint's <coordinates>");
+      if (t.function) {
+        t.f = function(t.function, component(j.element));
+        t.form = affine(*t.f);
+      } else {
+        t.form = std::make_pair(t.coordinate.empty() ? 0.0 : 1.0, 0.0);  // no function: the coordinate itself
       }
-      if (slope != 0.0) used.insert(coordinate);
-      pushOp(j, kind, direction, coordinate, slope, intercept, f ? f : a);
+      transforms.push_back(std::move(t));
+    }
+    // Each coordinate drives one axis directly: the first that follows it
+    // with slope +1 or -1. Its other axes (splines, other slopes) are coupled.
+    std::map<std::string, const AxisFunction*> direct;
+    auto isUnitSlope = [](const AxisFunction& t) {
+      return !t.coordinate.empty() && t.form && std::abs(std::abs(t.form->first) - 1.0) <= 1e-12;
+    };
+    for (const AxisFunction& t : transforms)
+      if (isUnitSlope(t) && !direct.count(t.coordinate)) direct[t.coordinate] = &t;
+    std::set<std::string> used;
+    for (const AxisFunction& t : transforms) {
+      const XMLElement* at = t.function ? t.function : t.element;
+      const bool constant = t.coordinate.empty() || (t.form && t.form->first == 0.0);
+      if (constant) {
+        pushOp(j, t.kind, t.direction, "", 0.0, t.form ? t.form->second : t.f->value(0.0), at);
+        continue;
+      }
+      used.insert(t.coordinate);
+      if (direct.count(t.coordinate) && direct.at(t.coordinate) == &t) {
+        pushOp(j, t.kind, t.direction, t.coordinate, t.form->first, t.form->second, at);
+        continue;
+      }
+      if (!direct.count(t.coordinate)) {
+        const std::string how = !t.form ? "a " + std::string(t.function->Name()) + " (nonlinear)"
+                                        : "a " + std::string(t.function->Name()) + " of slope " +
+                                              text::shortNumber(t.form->first);
+        fail(at, component(j.element),
+             "not supported: coordinate " + inQuotes(t.coordinate) + " drives no axis of the joint directly (TransformAxis " +
+                 inQuotes(t.name) + " follows it through " + how +
+                 "); predgait needs one axis that moves with slope +1 or -1 of each coordinate, the others may "
+                 "follow it through any function");
+      }
+      pushCoupledOp(j, t.kind, t.direction, t.coordinate, *t.f, at);
     }
     for (const XMLElement* c : j.coordinates)
       if (!used.count(nameOf(c)))
@@ -851,7 +902,7 @@ private:
       spec.joint = jointOfCoordinate_.at(name);
       const JointSpec* joint = spec_.findJoint(spec.joint);
       for (const AxisSpec& a : joint->axes)
-        if (a.coordinate == name) spec.kind = a.kind;
+        if (a.coordinate == name && !a.isCoupled()) spec.kind = a.kind;
       const auto [lower, upper] = rangeOf(c);
       spec.lower = lower;
       spec.upper = upper;

@@ -1,6 +1,7 @@
 // Model's own skeletal dynamics held to Simbody, the source of truth: the
 // same inverse dynamics to 1e-10 and consistency with Simbody's forward
-// dynamics, on random models (welds, multi-axis joints, branching).
+// dynamics, on random models (welds, multi-axis joints, branching, and
+// coupled axes, which Simbody holds with constraints and predgait eliminates).
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -38,8 +39,8 @@ mb::ExternalLoads randomLoadsOn(const predgait::Model& model, std::mt19937& rng)
 
 TEST(ModelDynamics, InverseDynamicsAgreesWithSimbody) {
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 20; ++trial) {
-    const predgait::Model model(predgait::testing::randomModelSpec(3 + trial % 6, rng));
+  for (int trial = 0; trial < 30; ++trial) {
+    const predgait::Model model(predgait::testing::randomModelSpec(3 + trial % 6, rng, trial % 2 == 1));
     const int n = model.numCoordinates();
     mb::TreeData data(model.tree());
     const VectorXd q = randomVector(n, 1.5, rng), v = randomVector(n, 2.0, rng), a = randomVector(n, 4.0, rng);
@@ -53,8 +54,8 @@ TEST(ModelDynamics, InverseDynamicsAgreesWithSimbody) {
 
 TEST(ModelDynamics, ResidualVanishesAtSimbodyForwardDynamics) {
   std::mt19937 rng(9);
-  for (int trial = 0; trial < 20; ++trial) {
-    const predgait::Model model(predgait::testing::randomModelSpec(3 + trial % 6, rng));
+  for (int trial = 0; trial < 30; ++trial) {
+    const predgait::Model model(predgait::testing::randomModelSpec(3 + trial % 6, rng, trial % 2 == 1));
     const int n = model.numCoordinates();
     mb::TreeData data(model.tree());
     const VectorXd q = randomVector(n, 1.5, rng), v = randomVector(n, 2.0, rng), tau = randomVector(n, 10.0, rng);

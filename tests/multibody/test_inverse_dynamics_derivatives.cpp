@@ -1,6 +1,6 @@
 // Every block of the inverse-dynamics Jacobian, and the station Jacobians,
 // against central differences (the shared numdiff helper) at random states
-// of random trees.
+// of random trees, with and without coupled nodes.
 #include <gtest/gtest.h>
 
 #include "predgait/multibody/inverse_dynamics_derivatives.hpp"
@@ -19,14 +19,19 @@ constexpr double kTolerance = 1e-6;
 VectorXd randomVector(int n, double scale, std::mt19937& rng) {
   return predgait::numdiff::randomUniform(VectorXd::Constant(n, -scale), VectorXd::Constant(n, scale), rng);
 }
+
+// Trials alternate between plain trees and trees with coupled nodes.
+mb::KinematicTree trialTree(int trial, int nodes, std::mt19937& rng) {
+  return trial % 2 ? predgait::testing::randomCoupledTree(nodes, rng) : predgait::testing::randomTree(nodes, rng);
+}
 }  // namespace
 
 TEST(InverseDynamicsDerivatives, MatchCentralDifferencesOnRandomTrees) {
   std::mt19937 rng(7);
-  for (int trial = 0; trial < 20; ++trial) {
-    const int n = 4 + trial % 9;
-    const mb::KinematicTree tree = predgait::testing::randomTree(n, rng);
-    const mb::ExternalLoads loads = predgait::testing::randomLoads(n, rng);
+  for (int trial = 0; trial < 30; ++trial) {
+    const mb::KinematicTree tree = trialTree(trial, 4 + trial % 9, rng);
+    const int n = tree.numCoordinates();
+    const mb::ExternalLoads loads = predgait::testing::randomLoads(tree.size(), rng);
     mb::TreeData data(tree);
     const VectorXd q = randomVector(n, 1.5, rng), v = randomVector(n, 2.0, rng), a = randomVector(n, 5.0, rng);
     mb::computeInverseDynamicsDerivatives(tree, data, q, v, a, loads);
@@ -50,11 +55,11 @@ TEST(InverseDynamicsDerivatives, MatchCentralDifferencesOnRandomTrees) {
 
 TEST(StationJacobians, MatchCentralDifferencesOnRandomTrees) {
   std::mt19937 rng(11);
-  for (int trial = 0; trial < 20; ++trial) {
-    const int n = 3 + trial % 8;
-    const mb::KinematicTree tree = predgait::testing::randomTree(n, rng);
+  for (int trial = 0; trial < 30; ++trial) {
+    const mb::KinematicTree tree = trialTree(trial, 3 + trial % 8, rng);
+    const int n = tree.numCoordinates();
     mb::TreeData data(tree);
-    std::uniform_int_distribution<int> pick(0, n - 1);
+    std::uniform_int_distribution<int> pick(0, tree.size() - 1);
     mb::Station s{pick(rng), Eigen::Vector3d(0.1, -0.2, 0.05)};
     const VectorXd q = randomVector(n, 1.5, rng), v = randomVector(n, 2.0, rng);
     mb::forwardKinematics(tree, data, q, v);
@@ -96,9 +101,10 @@ TEST(StationJacobians, MatchCentralDifferencesOnRandomTrees) {
 TEST(InverseDynamics, ExternalLoadsEnterAsJacobianTransposeTimesForce) {
   // r(q, ...; f) is linear in each load: d tau / d f = -J^T, d tau / d m = -Jw^T.
   std::mt19937 rng(3);
-  const int n = 9;
-  const mb::KinematicTree tree = predgait::testing::randomTree(n, rng);
-  mb::ExternalLoads loads = predgait::testing::randomLoads(n, rng);
+  for (int trial = 0; trial < 2; ++trial) {
+  const mb::KinematicTree tree = trialTree(trial, 9, rng);
+  const int n = tree.numCoordinates();
+  mb::ExternalLoads loads = predgait::testing::randomLoads(tree.size(), rng);
   mb::TreeData data(tree);
   const VectorXd q = randomVector(n, 1.5, rng), v = randomVector(n, 2.0, rng), a = randomVector(n, 5.0, rng);
   const VectorXd withLoads = mb::inverseDynamics(tree, data, q, v, a, loads);
@@ -114,4 +120,5 @@ TEST(InverseDynamics, ExternalLoadsEnterAsJacobianTransposeTimesForce) {
     expected -= J.transpose() * c.moment;
   }
   EXPECT_LT((withLoads - expected).norm(), 1e-10 * (1.0 + expected.norm()));
+  }
 }

@@ -28,7 +28,8 @@ const BadOsim kBadFiles[] = {
     {"missing_body_mass", "Body name=\"shank\"", "<mass> must be positive"},
     {"unsupported_joint", "EllipsoidJoint name=\"knee\"", "not supported"},
     {"nonlinear_custom_axis", "CustomJoint name=\"knee\"",
-     "not supported: TransformAxis \"translation1\" is driven by a SimmSpline (nonlinear) of coordinate \"knee_angle\""},
+     "not supported: coordinate \"knee_angle\" drives no axis of the joint directly (TransformAxis \"translation1\" "
+     "follows it through a SimmSpline (nonlinear))"},
     {"custom_axis_slope", "CustomJoint name=\"knee\"", "LinearFunction of slope 2"},
     {"closed_loop", "WeldJoint name=\"brace\"", "already has parent joint \"knee\""},
     {"unsupported_force", "PointActuator name=\"pusher\"", "not supported"},

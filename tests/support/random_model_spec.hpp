@@ -21,7 +21,10 @@ inline RigidTransform randomTransform(std::mt19937& rng) {
   return x;
 }
 
-inline ModelSpec randomModelSpec(int numLinks, std::mt19937& rng) {
+/// With coupledAxes, each joint that has axes gets one more, coupled to the
+/// joint's first coordinate through a random function, at a random place in
+/// the joint's axis list (as OpenSim's knee translations follow the knee angle).
+inline ModelSpec randomModelSpec(int numLinks, std::mt19937& rng, bool coupledAxes = false) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ModelSpec s;
   s.name = "random";
@@ -66,6 +69,15 @@ inline ModelSpec randomModelSpec(int numLinks, std::mt19937& rng) {
       c.upper = 1.5;
       c.mirrorSign = 1;  // random axes: no geometric mirror
       s.coordinates.push_back(c);
+    }
+    if (coupledAxes && numAxes > 0) {
+      AxisSpec axis;
+      axis.kind = u(rng) > 0.0 ? AxisKind::Rotation : AxisKind::Translation;
+      axis.direction = randomUnitVector(rng);
+      axis.coordinate = joint.axes[0].coordinate;
+      axis.function = randomCouplingFunction(rng);
+      std::uniform_int_distribution<int> at(0, numAxes);
+      joint.axes.insert(joint.axes.begin() + at(rng), axis);
     }
     s.joints.push_back(joint);
   }

@@ -1,8 +1,8 @@
 #pragma once
 // Functions of one coordinate, as OpenSim models use them to move path
 // points (MovingPathPoint) and joint axes: Constant, LinearFunction,
-// SimmSpline, PolynomialFunction and MultiplierFunction, with their first and
-// second derivatives. Values follow OpenSim's definitions exactly (see
+// SimmSpline, PolynomialFunction and MultiplierFunction, with their first,
+// second and third derivatives. Values follow OpenSim's definitions exactly (see
 // docs/opensim-import.md); in particular the SimmSpline is SIMM's cubic
 // spline (Forsythe, Malcolm & Moler), whose end conditions match the third
 // derivative of the cubic through the first (last) four knots, not a natural
@@ -16,6 +16,7 @@ struct FunctionValue {
   double value = 0.0;
   double first = 0.0;   ///< dy/dx
   double second = 0.0;  ///< d2y/dx2
+  double third = 0.0;   ///< d3y/dx3 (joint axes driven by a function need it for the derivatives of qddot terms)
 };
 
 class CoordinateFunction {

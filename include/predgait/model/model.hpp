@@ -63,7 +63,9 @@ public:
 
   int numCoordinates() const { return static_cast<int>(coordinates_.size()); }
   /// Coordinates in tree order (depth-first from the ground, joints and axes
-  /// in file order); coordinate i drives tree node i.
+  /// in file order); coordinate i drives tree node tree().coordinateNode(i)
+  /// directly (node i unless the model has coupled axes) and, through their
+  /// functions, the coupled axes that follow it.
   const std::vector<Coordinate>& coordinates() const { return coordinates_; }
   const Coordinate& coordinate(int i) const { return coordinates_[i]; }
   int findCoordinate(const std::string& name) const;  ///< -1 if absent

@@ -28,11 +28,17 @@ enum class AxisKind { Rotation, Translation };
 /// One elementary motion of a joint: a rotation about, or a translation
 /// along, a unit axis. A joint's axes apply in order, each expressed in the
 /// frame left by the ones before it (as OpenSim's CustomJoint does); each
-/// axis is driven by exactly one coordinate.
+/// axis is driven by exactly one coordinate: directly (the displacement is
+/// the coordinate; every coordinate drives one axis so), or, if `function`
+/// is set, through it (displacement = function(coordinate), a coupled axis
+/// such as a knee translation following the knee angle). A coupled axis
+/// follows a coordinate that another axis of the same joint drives directly.
 struct AxisSpec {
   AxisKind kind = AxisKind::Rotation;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< unit length
   std::string coordinate;
+  std::optional<CoordinateFunction> function;
+  bool isCoupled() const { return function.has_value(); }
   SourceLocation where;
 };
 
@@ -211,7 +217,8 @@ struct ModelSpec {
 /// Why appending `axis` to a joint's axes `before` would make coordinates
 /// redundant (a singular mass matrix): a rotation about the same axis as the
 /// rotation before it, or a translation the preceding translations already
-/// span. Empty if it would not.
+/// span. Coupled axes add no coordinate and are never redundant (and are
+/// skipped in `before`). Empty if it would not.
 std::string axisRedundancy(const std::vector<AxisSpec>& before, const AxisSpec& axis);
 
 /// Why an inertia about the centre of mass is not physically valid (a

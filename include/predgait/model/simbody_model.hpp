@@ -3,7 +3,10 @@
 // straight from the ModelSpec and independently of the KinematicTree:
 // single-axis joints are Pin/Slider mobilizers, multi-axis joints chains of
 // them through massless bodies (so qdot = u), fixed joints Weld mobilizers,
-// gravity a Force::Gravity. It is the oracle predgait's own algorithms are
+// gravity a Force::Gravity. A coupled axis (a function of a coordinate) is a
+// mobilizer of its own held to the function by a CoordinateCoupler
+// constraint, so Simbody's constrained dynamics checks predgait's
+// elimination of it. It is the oracle predgait's own algorithms are
 // tested against and the engine of forward simulations, for which the
 // system also holds the model's contact spheres (Simbody's own
 // SmoothSphereHalfSpaceForce against the ground plane) and its passive
@@ -38,6 +41,8 @@ public:
   const SimTK::MobilizedBody& coordinateBody(int i) const;
   /// The mobilized body carrying body (link) b of the Model (b = 0: ground).
   const SimTK::MobilizedBody& linkBody(int b) const;
+  /// The mobilized body of tree node k (its frame is the node's frame).
+  const SimTK::MobilizedBody& nodeBody(int k) const;
 
   /// A state at (q, qdot), realized to Stage::Velocity.
   SimTK::State makeState(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
@@ -48,7 +53,8 @@ public:
                                   const Eigen::VectorXd& qddot,
                                   const multibody::ExternalLoads& loads = {}) const;
 
-  /// Simbody's forward dynamics: qddot from generalized forces tau.
+  /// Simbody's forward dynamics: qddot from generalized forces tau (with the
+  /// coupled axes' constraints enforced).
   Eigen::VectorXd forwardDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                                   const Eigen::VectorXd& tau,
                                   const multibody::ExternalLoads& loads = {}) const;
@@ -64,6 +70,8 @@ private:
   SimTK::Force::Gravity gravity_;
   void addContactsAndPassiveForces(const Model& model);
 
+  const multibody::KinematicTree* tree_ = nullptr;  // the Model's; outlives this object
+  std::vector<SimTK::MobilizedBodyIndex> nodeBodies_;
   std::vector<SimTK::MobilizedBodyIndex> coordinateBodies_;
   std::vector<SimTK::MobilizedBodyIndex> linkBodies_;
   int numCoordinates_ = 0;

@@ -16,12 +16,12 @@ Vector3 stationPosition(const TreeData& data, const Station& s);
 /// Velocity of the station in ground (needs forwardKinematics with qdot).
 Vector3 stationVelocity(const TreeData& data, const Station& s);
 
-/// d(position)/dq = d(velocity)/dqdot, 3 x n; columns of nodes that are not
-/// ancestors of the station's node are zero.
+/// d(position)/dq = d(velocity)/dqdot, 3 x (number of coordinates); columns
+/// of coordinates that do not move the station's node are zero.
 void stationJacobian(const KinematicTree& tree, const TreeData& data, const Station& s,
                      Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> jacobian);
 
-/// d(velocity)/dq, 3 x n (needs forwardKinematics with qdot).
+/// d(velocity)/dq, 3 x coordinates (needs forwardKinematics with qdot).
 void stationVelocityJacobian(const KinematicTree& tree, const TreeData& data, const Station& s,
                              Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> dvdq);
 
@@ -30,12 +30,12 @@ inline Vector3 nodeAngularVelocity(const TreeData& data, int node) {
   return node < 0 ? Vector3::Zero() : Vector3(data.velocity[node].head<3>());
 }
 
-/// d(angular velocity)/dqdot = the rotational Jacobian, 3 x n: the
+/// d(angular velocity)/dqdot = the rotational Jacobian, 3 x coordinates: the
 /// generalized force of a couple m on the node is jacobian^T m.
 void nodeRotationalJacobian(const KinematicTree& tree, const TreeData& data, int node,
                             Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> jacobian);
 
-/// d(angular velocity)/dq of the node, 3 x n (needs forwardKinematics with qdot).
+/// d(angular velocity)/dq of the node, 3 x coordinates (needs forwardKinematics with qdot).
 void nodeAngularVelocityJacobian(const KinematicTree& tree, const TreeData& data, int node,
                                  Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> domega_dq);
 

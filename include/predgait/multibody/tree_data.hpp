@@ -13,6 +13,18 @@ namespace predgait::multibody {
 struct TreeData {
   explicit TreeData(const KinematicTree& tree);
 
+  // ---- coupled nodes (tree.hasCoupledNodes()): node displacements s = f(q)
+  // and their rates; sized by nodes. In a tree without coupled nodes the
+  // algorithms read q, qdot, qddot directly and these stay untouched, except
+  // couplingSlope = 1 and couplingSlopeRate = 0.
+  Eigen::VectorXd nodeValue;          ///< s
+  Eigen::VectorXd nodeRate;           ///< sdot = f'(q) qdot
+  Eigen::VectorXd nodeAcceleration;   ///< sddot = f' qddot + f'' qdot^2
+  Eigen::VectorXd couplingSlope;      ///< f'(q) (1 for a directly driven node)
+  Eigen::VectorXd couplingCurvature;  ///< f''(q)
+  Eigen::VectorXd couplingThird;      ///< f'''(q)
+  Eigen::VectorXd couplingSlopeRate;  ///< d f'/dt = f'' qdot
+
   // ---- forwardKinematics: node frames, motion subspaces, velocities,
   // accelerations (all ground frame, at the ground origin).
   std::vector<Matrix3> rotation;     ///< node frame orientation in ground
@@ -25,7 +37,8 @@ struct TreeData {
   // ---- inverseDynamics
   std::vector<Force> bodyForce;     ///< f_i = I_i a_i + v_i x* I_i v_i - external
   std::vector<Force> subtreeForce;  ///< F_i = sum of f over the subtree of i
-  Eigen::VectorXd tau;              ///< generalized forces of inverse dynamics
+  Eigen::VectorXd tau;              ///< generalized forces of inverse dynamics (per coordinate)
+  Eigen::VectorXd nodeTau;          ///< per node, before the chain rule (coupled trees only)
 
   // ---- inverse-dynamics derivatives (inverse_dynamics_derivatives.hpp)
   std::vector<Matrix6> subtreeInertia;     ///< Ic_i
@@ -41,9 +54,13 @@ struct TreeData {
   std::vector<Motion> columnAccelerationCross;  ///< alpha_k = S_k x a_parent - u_k x v_parent
   std::vector<Force> columnForceDerivativeQ;    ///< dF_k/dq_k
   std::vector<Force> columnForceDerivativeV;    ///< dF_k/dqdot_k
-  Eigen::MatrixXd dtau_dq;
+  Eigen::MatrixXd dtau_dq;     ///< coordinates x coordinates
   Eigen::MatrixXd dtau_dv;
   Eigen::MatrixXd massMatrix;  ///< = dtau/dqddot
+  // The same per node, before the chain rule (coupled trees only).
+  Eigen::MatrixXd nodeDtauDs;
+  Eigen::MatrixXd nodeDtauDsdot;
+  Eigen::MatrixXd nodeMassMatrix;
 };
 
 }  // namespace predgait::multibody
