@@ -3,6 +3,9 @@
 // OpenSim also what was left out of it.
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +19,21 @@ namespace predgait::cli {
 namespace {
 
 const char* kindName(AxisKind k) { return k == AxisKind::Rotation ? "rotation" : "translation"; }
+
+// The coupled axes of coordinate i, as "translation(1 0 0) SimmSpline" items.
+std::vector<std::string> coupledAxes(const Model& model, int i) {
+  std::vector<std::string> out;
+  const multibody::KinematicTree& tree = model.tree();
+  for (int k = 0; k < tree.size(); ++k) {
+    const multibody::TreeNode& node = tree.node(k);
+    if (!node.coupling || node.coordinate != i) continue;
+    std::ostringstream item;
+    item << (node.kind == multibody::NodeKind::Revolute ? "rotation" : "translation") << "(" << node.axis.x() << " "
+         << node.axis.y() << " " << node.axis.z() << ") " << CoordinateFunction::openSimName(node.coupling->kind());
+    out.push_back(item.str());
+  }
+  return out;
+}
 
 nlohmann::json toJson(const Model& model) {
   using nlohmann::json;
@@ -33,7 +51,8 @@ nlohmann::json toJson(const Model& model) {
                            {"limit_torque", c.limitTorque.has_value()},
                            {"floating_base", c.floatingBase},
                            {"mirror", model.coordinate(c.mirror).name},
-                           {"mirror_sign", c.mirrorSign}});
+                           {"mirror_sign", c.mirrorSign},
+                           {"coupled_axes", coupledAxes(model, static_cast<int>(coordinates.size()))}});
   }
   out["coordinates"] = coordinates;
   json bodies = json::array();
@@ -89,6 +108,8 @@ void printText(const Model& model, std::ostream& os) {
     os << "  " << std::setw(24) << c.name << std::setw(12) << kindName(c.kind) << std::setw(22) << range.str()
        << std::setw(10) << std::setprecision(4) << c.defaultValue << (c.mirrorSign > 0 ? "+" : "-")
        << model.coordinate(c.mirror).name << (c.floatingBase ? "  (floating base)" : "") << "\n";
+    for (const std::string& axis : coupledAxes(model, model.findCoordinate(c.name)))
+      os << "    also moves a coupled axis: " << axis << "\n";
   }
   os << model.bodies().size() << " bodies:\n";
   for (const Body& b : model.bodies())

@@ -16,6 +16,8 @@
 #include "predgait/model/model_locator.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
+#include "predgait/model/model_parser.hpp"
+#include "coupled_knees.hpp"
 
 namespace gait = predgait::gait;
 namespace fs = std::filesystem;
@@ -51,8 +53,17 @@ Eigen::VectorXd perturbedPoint(predgait::ocp::Transcription& nlp, const gait::Ga
   return z;
 }
 
-void checkGaitDerivatives(gait::MuscleModel muscleModel, bool rigidTendons = false) {
-  Biped& b = biped();
+// The biped with knee centres sliding with the knee angle (coupled axes).
+Biped& coupledBiped() {
+  static Biped b{predgait::Model(predgait::testing::withCoupledKnees(
+                     predgait::parseModelFile(predgait::findModelFile("biped3d/biped3d.urdf")))),
+                 {}};
+  static const bool fitted = (b.geometry = predgait::geometry::fitMuscleGeometry(b.model), true);
+  (void)fitted;
+  return b;
+}
+
+void checkGaitDerivatives(gait::MuscleModel muscleModel, bool rigidTendons = false, Biped& b = biped()) {
   gait::GaitProblemSettings settings;
   settings.targetSpeed = 1.2;
   settings.muscles.model = muscleModel;
@@ -78,6 +89,10 @@ void checkGaitDerivatives(gait::MuscleModel muscleModel, bool rigidTendons = fal
 }  // namespace
 
 TEST(GaitProblem, HillGaitNlpDerivativesAreExact) { checkGaitDerivatives(gait::MuscleModel::Hill); }
+
+TEST(GaitProblem, CoupledKneeGaitNlpDerivativesAreExact) {
+  checkGaitDerivatives(gait::MuscleModel::Hill, false, coupledBiped());
+}
 
 TEST(GaitProblem, RigidTendonGaitNlpDerivativesAreExact) { checkGaitDerivatives(gait::MuscleModel::Hill, true); }
 

@@ -6,6 +6,8 @@
 
 #include "predgait/gait/musculoskeletal_dynamics.hpp"
 #include "predgait/model/model_locator.hpp"
+#include "coupled_knees.hpp"
+#include "predgait/model/model_parser.hpp"
 #include "predgait/numdiff/central_difference.hpp"
 
 using Eigen::MatrixXd;
@@ -21,6 +23,18 @@ struct Fixture {
 };
 Fixture& fixture() {
   static Fixture f;
+  return f;
+}
+
+// The same biped with knee centres that slide with the knee angle (coupled
+// axes); its MTU polynomials are fitted afresh (no cache: not a model file).
+struct CoupledFixture {
+  predgait::Model model{
+      predgait::testing::withCoupledKnees(predgait::parseModelFile(predgait::findModelFile("biped3d/biped3d.urdf")))};
+  predgait::geometry::MuscleGeometrySet geometry = predgait::geometry::fitMuscleGeometry(model);
+};
+CoupledFixture& coupledFixture() {
+  static CoupledFixture f;
   return f;
 }
 
@@ -55,8 +69,8 @@ NodeVector randomNode(const predgait::Model& model, int m, int k, std::mt19937& 
   return v;
 }
 
-void checkAllBlocks(gait::MuscleModel muscleModel, bool rigidTendons = false) {
-  Fixture& f = fixture();
+template <class F>
+void checkAllBlocks(F& f, gait::MuscleModel muscleModel, bool rigidTendons = false) {
   gait::MuscleModelSettings settings;
   settings.model = muscleModel;
   settings.rigidTendons = rigidTendons;
@@ -120,15 +134,19 @@ void checkAllBlocks(gait::MuscleModel muscleModel, bool rigidTendons = false) {
 }  // namespace
 
 TEST(MusculoskeletalDynamics, HillModelJacobianMatchesCentralDifferences) {
-  checkAllBlocks(gait::MuscleModel::Hill);
+  checkAllBlocks(fixture(), gait::MuscleModel::Hill);
 }
 
 TEST(MusculoskeletalDynamics, RigidTendonHillModelJacobianMatchesCentralDifferences) {
-  checkAllBlocks(gait::MuscleModel::Hill, true);
+  checkAllBlocks(fixture(), gait::MuscleModel::Hill, true);
 }
 
 TEST(MusculoskeletalDynamics, SimpleModelJacobianMatchesCentralDifferences) {
-  checkAllBlocks(gait::MuscleModel::Simple);
+  checkAllBlocks(fixture(), gait::MuscleModel::Simple);
+}
+
+TEST(MusculoskeletalDynamics, CoupledKneeAxesJacobianMatchesCentralDifferences) {
+  checkAllBlocks(coupledFixture(), gait::MuscleModel::Hill);
 }
 
 TEST(MusculoskeletalDynamics, StandingStillNeedsSupportFromTheFeet) {

@@ -10,6 +10,9 @@
 #include "predgait/model/simbody_model.hpp"
 #include "predgait/multibody/inverse_dynamics.hpp"
 #include "predgait/numdiff/central_difference.hpp"
+#include "coupled_knees.hpp"
+#include "predgait/model/model_locator.hpp"
+#include "predgait/model/model_parser.hpp"
 #include "random_model_spec.hpp"
 
 using Eigen::VectorXd;
@@ -169,4 +172,26 @@ TEST(Biped3d, EveryJacobianBlockMatchesCentralDifferences) {
   std::ostringstream worstText;
   worstText << std::scientific << worst;
   RecordProperty("max_relative_error", worstText.str());
+}
+
+TEST(CoupledKnees, DynamicsAgreeWithSimbodysConstrainedSystem) {
+  // The biped with sliding knee centres: predgait eliminates the coupled
+  // axes, Simbody keeps them as mobilities held by constraints.
+  const predgait::Model model(
+      predgait::testing::withCoupledKnees(predgait::parseModelFile(predgait::findModelFile("biped3d/biped3d.urdf"))));
+  ASSERT_TRUE(model.tree().hasCoupledNodes());
+  std::mt19937 rng(17);
+  const int n = model.numCoordinates();
+  const int knee = model.findCoordinate("knee_angle_r");
+  ASSERT_GE(knee, 0);
+  for (int trial = 0; trial < 10; ++trial) {
+    VectorXd q = model.defaultCoordinates() + randomVector(n, 0.4, rng);
+    q[knee] = -2.0 + 0.2 * trial;  // across the splines' knots
+    const VectorXd v = randomVector(n, 2.0, rng), tau = randomVector(n, 20.0, rng);
+    const mb::ExternalLoads loads = randomLoadsOn(model, rng);
+    const VectorXd qddot = model.simbody().forwardDynamics(q, v, tau, loads);
+    mb::TreeData data(model.tree());
+    const VectorXd residual = mb::inverseDynamics(model.tree(), data, q, v, qddot, loads) - tau;
+    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-8 * (1.0 + tau.cwiseAbs().maxCoeff())) << "trial " << trial;
+  }
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "coupled_knees.hpp"
 #include "model_spec_compare.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/model/model.hpp"
@@ -26,6 +27,46 @@ TEST(ModelWriter, ShippedModelsRoundTrip) {
   for (const char* model : {"models/planar_walker/planar_walker.urdf", "models/biped3d/biped3d.urdf"}) {
     SCOPED_TRACE(model);
     expectRoundTrip(predgait::parseModelFile(sourcePath(model)));
+  }
+}
+
+TEST(ModelWriter, CoupledAxesRoundTrip) {
+  // Knees whose centre follows the knee angle through splines: written as
+  // <predgait:axis> elements with a function child, read back the same.
+  const predgait::ModelSpec spec =
+      predgait::testing::withCoupledKnees(predgait::parseModelFile(sourcePath("models/biped3d/biped3d.urdf")));
+  expectRoundTrip(spec);
+  const std::string text = predgait::writeModelString(spec);
+  EXPECT_NE(text.find("predgait:simm_spline"), std::string::npos);
+  const predgait::Model model(predgait::parseModelString(text, "written.urdf"));
+  EXPECT_EQ(model.numCoordinates(), predgait::Model(spec).numCoordinates());
+  EXPECT_EQ(model.tree().size(), model.numCoordinates() + 4);  // two coupled axes per knee
+}
+
+TEST(ModelParser, ACoupledAxisNeedsItsCoordinateDrivenDirectly) {
+  const char* text = R"(<?xml version="1.0"?>
+<robot name="knee" xmlns:predgait="https://predgait.org/model-format/1">
+  <link name="ground"/>
+  <link name="shank">
+    <inertial><origin xyz="0 -0.2 0"/><mass value="3"/><inertia ixx="0.05" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.05"/></inertial>
+  </link>
+  <joint name="knee" type="planar">
+    <parent link="ground"/><child link="shank"/><origin xyz="0 1 0"/>
+    <predgait:axis type="rotation" xyz="0 0 1" coordinate="knee_angle"/>
+    <predgait:axis type="translation" xyz="1 0 0" coordinate="knee_angel">
+      <predgait:polynomial coefficients="0.01 0"/>
+    </predgait:axis>
+  </joint>
+  <predgait:coordinate name="knee_angle" lower="-2" upper="0.1"/>
+</robot>
+)";
+  try {
+    predgait::parseModelString(text, "coupled.urdf");
+    FAIL() << "a coupled axis following an undefined coordinate must be refused";
+  } catch (const predgait::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("coupled.urdf:10:"), std::string::npos) << what;
+    EXPECT_NE(what.find("follows coordinate \"knee_angel\" through a function"), std::string::npos) << what;
   }
 }
 

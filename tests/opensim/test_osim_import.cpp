@@ -21,6 +21,7 @@
 #include "predgait/model/model.hpp"
 #include "predgait/model/simbody_model.hpp"
 #include "predgait/multibody/kinematics.hpp"
+#include "predgait/multibody/stations.hpp"
 #include "predgait/muscle/degroote_curves.hpp"
 #include "predgait/numdiff/central_difference.hpp"
 #include "predgait/opensim/osim_importer.hpp"
@@ -324,3 +325,62 @@ TEST(OsimImport, HuntCrossleyMappingReproducesSimbodysForce) {
 }
 
 }  // namespace
+
+TEST(OsimImport, CustomJointAxesThatFollowACoordinateThroughFunctions) {
+  // tests/data/good_osim/coupled_knee.osim: the knee's translations follow
+  // the knee angle through a SimmSpline and a scaled SimmSpline, rotation1
+  // through a polynomial; rotation3 is -q. OpenSim's definition
+  // (Simbody's FunctionBased mobilizer: translations in the parent frame,
+  // then the rotations body-fixed), written out here with the file's numbers.
+  const predgait::Model model = predgait::Model::fromFile(dataPath("good_osim/coupled_knee.osim"));
+  ASSERT_EQ(model.numCoordinates(), 2);
+  EXPECT_EQ(model.tree().size(), 5);  // hip, knee, and three coupled knee axes
+  const int hip = model.findCoordinate("hip_flexion"), knee = model.findCoordinate("knee_angle");
+  ASSERT_GE(hip, 0);
+  ASSERT_GE(knee, 0);
+  const auto tx = predgait::CoordinateFunction::simmSpline({-2, -1, -0.5, 0, 0.1}, {-0.003, 0.004, 0.002, -0.003, -0.005});
+  const auto ty = predgait::CoordinateFunction::multiplier(
+      0.9, predgait::CoordinateFunction::simmSpline({-2, -1, 0, 0.1}, {0.01, 0.02, 0, -0.002}));
+  predgait::multibody::TreeData data(model.tree());
+  for (int posture = 0; posture < 21; ++posture) {
+    Eigen::VectorXd q(2);
+    q[hip] = 0.3 - 0.05 * posture;
+    q[knee] = -2.0 + 0.1 * posture;
+    const double a = q[knee];
+    const RigidTransform knee =
+        X(rot(Vector3d::UnitX(), 0.05 * a * a) * rot(Vector3d::UnitZ(), -a), Vector3d(tx.value(a), ty.value(a), 0));
+    const RigidTransform shank = X(rot(Vector3d::UnitZ(), q[hip]), Vector3d::Zero()) *
+                                 X(Matrix3d::Identity(), Vector3d(0, -0.4, 0)) * knee;
+    predgait::multibody::forwardKinematics(model.tree(), data, q);
+    const predgait::multibody::Station origin = model.station("shank", Vector3d::Zero());
+    const predgait::multibody::Station tip = model.station("shank", Vector3d(0.02, -0.4, 0.01));
+    EXPECT_LT((predgait::multibody::stationPosition(data, origin) - shank.translation).norm(), 1e-12) << a;
+    EXPECT_LT((predgait::multibody::stationPosition(data, tip) - shank * Vector3d(0.02, -0.4, 0.01)).norm(), 1e-12)
+        << a;
+    // Simbody's skeleton (coupled mobilities on their constraints) agrees.
+    const SimTK::State state = model.simbody().makeState(q, Eigen::VectorXd::Zero(2));
+    const SimTK::Vec3 p = model.simbody().linkBody(model.findBody("shank")).getBodyOriginLocation(state);
+    EXPECT_LT((Vector3d(p[0], p[1], p[2]) - shank.translation).norm(), 1e-12) << a;
+  }
+  // The muscle crossing the knee: moment arms through the coupled axes are
+  // -dl/dq (central differences, the shared helper).
+  const predgait::geometry::MusclePath path = predgait::geometry::musclePath(model, 0);
+  auto length = [&](const Eigen::VectorXd& x) {
+    predgait::geometry::PathGeometry g;
+    predgait::multibody::forwardKinematics(model.tree(), data, x);
+    predgait::geometry::evaluatePath(model, data, path, x, g);
+    return Eigen::VectorXd::Constant(1, g.length);
+  };
+  for (double a : {-1.7, -1.2, -0.7, -0.3, 0.05}) {
+    Eigen::VectorXd q(2);
+    q[hip] = 0.2;
+    q[knee] = a;
+    predgait::geometry::PathGeometry g;
+    predgait::multibody::forwardKinematics(model.tree(), data, q);
+    predgait::geometry::evaluatePath(model, data, path, q, g);
+    const Eigen::MatrixXd dl = -g.momentArms.transpose();
+    const auto check = predgait::numdiff::checkJacobian(length, q, dl);
+    EXPECT_LT(check.maxError, 1e-7) << a << ": " << check.describe();
+    EXPECT_NE(g.momentArms[knee], 0.0);
+  }
+}

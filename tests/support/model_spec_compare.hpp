@@ -39,6 +39,7 @@ inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
       EXPECT_EQ(x.axes[k].kind, y.axes[k].kind) << x.name;
       EXPECT_EQ(x.axes[k].coordinate, y.axes[k].coordinate) << x.name;
       EXPECT_LT((x.axes[k].direction - y.axes[k].direction).norm(), kRound) << x.name;
+      EXPECT_EQ(x.axes[k].function, y.axes[k].function) << x.name << " axis " << k;
     }
   }
   ASSERT_EQ(a.coordinates.size(), b.coordinates.size());
