@@ -764,15 +764,22 @@ private:
     return j;
   }
 
-  // One op; a locked coordinate becomes a constant at its default value.
-  void pushOp(PendingJoint& j, AxisKind kind, const Eigen::Vector3d& direction, const std::string& coordinate,
-              double slope, double intercept, const XMLElement* at) {
+  // An op along a unit axis, nothing else set yet.
+  JointOp axisOp(const PendingJoint& j, AxisKind kind, const Eigen::Vector3d& direction, const XMLElement* at) const {
     JointOp op;
     op.kind = kind;
     op.at = at;
     const double n = direction.norm();
     if (!(n > 1e-12)) fail(at, component(j.element), "an axis has zero length");
     op.direction = direction / n;
+    return op;
+  }
+
+  // One op; a locked coordinate becomes a constant at its default value.
+  void pushOp(PendingJoint& j, AxisKind kind, const Eigen::Vector3d& direction, const std::string& coordinate,
+              double slope, double intercept, const XMLElement* at) {
+    JointOp op = axisOp(j, kind, direction, at);
+    const Eigen::Vector3d unit = op.direction;
     if (coordinate.empty() || slope == 0.0) {
       op.value = intercept;
     } else if (isLocked(coordinate)) {
@@ -783,7 +790,7 @@ private:
       j.ops.push_back(op);
       if (intercept == 0.0) return;
       op.coordinate.clear();  // the offset: a constant displacement along the same axis
-      op.direction = direction / n;
+      op.direction = unit;
       op.value = intercept;
     }
     if (op.value != 0.0) j.ops.push_back(op);
@@ -793,12 +800,7 @@ private:
   // coordinate is locked.
   void pushCoupledOp(PendingJoint& j, AxisKind kind, const Eigen::Vector3d& direction, const std::string& coordinate,
                      const CoordinateFunction& f, const XMLElement* at) {
-    JointOp op;
-    op.kind = kind;
-    op.at = at;
-    const double n = direction.norm();
-    if (!(n > 1e-12)) fail(at, component(j.element), "an axis has zero length");
-    op.direction = direction / n;
+    JointOp op = axisOp(j, kind, direction, at);
     if (isLocked(coordinate)) {
       op.value = f.value(locked_.at(coordinate));
       if (op.value != 0.0) j.ops.push_back(op);
