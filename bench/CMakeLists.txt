@@ -5,7 +5,9 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  # tests/support: the test models benchmarks share with the tests (e.g. the
+  # biped with coupled knee axes).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(${name} PRIVATE predgait benchmark::benchmark)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endforeach()
