@@ -91,6 +91,27 @@ MusclePath musclePath(const Model& model, int muscle) {
     }
     path.points.push_back(point);
   }
+  const int numPoints = static_cast<int>(path.points.size());
+  for (const PathWrapSpec& use : spec.wraps) {
+    const WrapSurfaceSpec* surface = model.spec().findWrap(use.wrap);
+    if (!surface)
+      throw InputError(use.where, "predgait:muscle name=\"" + spec.name + "\"",
+                       "the path wraps over \"" + use.wrap + "\", which is not a wrap surface of the model");
+    const int body = model.findBody(surface->link);
+    if (body < 0) throw Error("model " + model.name() + ": no link named \"" + surface->link + "\"");
+    PathWrap w;
+    w.name = surface->name;
+    w.surface = wrapSurfaceOf(*surface);
+    w.node = model.body(body).node;
+    const RigidTransform& inNode = model.body(body).inNode;
+    w.surfaceInNode.rotation = inNode.rotation * surface->placement.rotation;
+    w.surfaceInNode.translation = inNode.rotation * surface->placement.translation + inNode.translation;
+    w.first = use.first < 1 ? 0 : use.first - 1;
+    w.last = use.last < 1 ? numPoints - 1 : std::min(use.last, numPoints) - 1;
+    // The tangent points move with the surface's link.
+    for (int i = w.first; i <= w.last; ++i) addNodesBetween(model.tree(), w.node, path.points[i].station.node, spanned);
+    path.wraps.push_back(w);
+  }
   // Points i and j can be neighbours when every point between them is
   // conditional (and inactive).
   for (size_t i = 0; i < path.points.size(); ++i)
@@ -108,47 +129,193 @@ std::vector<MusclePath> musclePaths(const Model& model) {
   return out;
 }
 
+namespace {
+// A vertex of the path as evaluated: an active path point, or a tangent
+// point of a wrap (a station of the wrap's node, held fixed there for the
+// derivatives: the envelope theorem, docs/muscle-wrapping.md).
+struct Vertex {
+  PointAtQ point;       // source null for a tangent point
+  int pathIndex = -1;   // index into MusclePath::points; -1 for a tangent point
+  int wrap = -1;        // tangent points: the wrap, and which end (1 or 2)
+  int end = 0;
+  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
+};
+
+// The surface frame of a wrap in ground: x_ground = R x_surface + o.
+struct SurfaceFrame {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  Eigen::Vector3d toSurface(const Eigen::Vector3d& x) const { return R.transpose() * (x - o); }
+};
+
+SurfaceFrame surfaceFrame(const multibody::TreeData& data, const PathWrap& w) {
+  SurfaceFrame f;
+  const Eigen::Matrix3d Rn = w.node >= 0 ? data.rotation[w.node] : Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d pn = w.node >= 0 ? data.position[w.node] : Eigen::Vector3d::Zero();
+  f.R = Rn * w.surfaceInNode.rotation;
+  f.o = pn + Rn * w.surfaceInNode.translation;
+  return f;
+}
+
+Vertex tangentVertex(const multibody::TreeData& data, const PathWrap& w, int wrap, int end,
+                     const Eigen::Vector3d& inSurface) {
+  Vertex v;
+  v.wrap = wrap;
+  v.end = end;
+  v.point.station.node = w.node;
+  v.point.station.point = w.surfaceInNode.rotation * inSurface + w.surfaceInNode.translation;
+  for (Eigen::Vector3d& r : v.point.rate) r.setZero();
+  v.ground = multibody::stationPosition(data, v.point.station);
+  return v;
+}
+
+bool isArc(const std::vector<Vertex>& v, size_t k) {
+  return v[k].wrap >= 0 && v[k].end == 1 && v[k + 1].wrap == v[k].wrap && v[k + 1].end == 2;
+}
+
+// Applies wrap w to the path as OpenSim does: among the straight segments
+// between the first and last active points of its range, the first that
+// crosses the surface, else the constrained wrap that lengthens least.
+void applyWrap(const multibody::TreeData& data, const MusclePath& path, int w, std::vector<Vertex>& v,
+               std::vector<SurfaceWrap>& result) {
+  const PathWrap& wrap = path.wraps[w];
+  int start = -1, end = -1;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (v[i].pathIndex >= wrap.first && v[i].pathIndex <= wrap.last) {
+      if (start < 0) start = static_cast<int>(i);
+      end = static_cast<int>(i);
+    }
+  if (start < 0 || end <= start) return;
+  const SurfaceFrame frame = surfaceFrame(data, wrap);
+  int best = -1;
+  double bestChange = 0.0;
+  SurfaceWrap chosen;
+  for (int k = start; k < end; ++k) {
+    if (isArc(v, k)) continue;
+    const Eigen::Vector3d p = frame.toSurface(v[k].ground), s = frame.toSurface(v[k + 1].ground);
+    const SurfaceWrap r = wrapSegment(wrap.surface, p, s);
+    if (r.status == WrapStatus::Intersected) {
+      best = k;
+      chosen = r;
+      break;
+    }
+    if (r.status == WrapStatus::Constrained) {
+      const double change = r.totalLength(p, s) - (s - p).norm();
+      if (best < 0 || change < bestChange) {
+        best = k;
+        bestChange = change;
+        chosen = r;
+      }
+    }
+  }
+  if (best < 0) return;
+  result[w] = chosen;
+  v.insert(v.begin() + best + 1, {tangentVertex(data, wrap, w, 1, chosen.tangent1),
+                                  tangentVertex(data, wrap, w, 2, chosen.tangent2)});
+}
+
+// Where a wrap's neighbour is another wrap's tangent point, each wrap was
+// solved with its neighbour not yet final. Re-solving each with its current
+// neighbours until the tangent points stop moving makes the path stationary
+// in all tangent points together, which the exact moment arms rest on.
+void settleChainedWraps(const multibody::TreeData& data, const MusclePath& path, std::vector<Vertex>& v,
+                        std::vector<SurfaceWrap>& result) {
+  auto chained = [&]() {
+    for (size_t k = 0; k < v.size(); ++k)
+      if (v[k].wrap >= 0 && ((v[k].end == 1 && k > 0 && v[k - 1].wrap >= 0) ||
+                             (v[k].end == 2 && k + 1 < v.size() && v[k + 1].wrap >= 0)))
+        return true;
+    return false;
+  };
+  for (int iteration = 0; iteration < 200 && chained(); ++iteration) {
+    double moved = 0.0;
+    for (size_t k = 1; k + 2 < v.size(); ++k) {
+      if (!isArc(v, k)) continue;
+      const int w = v[k].wrap;
+      const PathWrap& wrap = path.wraps[w];
+      const SurfaceFrame frame = surfaceFrame(data, wrap);
+      const Eigen::Vector3d p = frame.toSurface(v[k - 1].ground), s = frame.toSurface(v[k + 2].ground);
+      const SurfaceWrap r = wrapSegment(wrap.surface, p, s);
+      if (!r.wrapped()) {
+        v.erase(v.begin() + k, v.begin() + k + 2);
+        result[w] = SurfaceWrap();
+        moved = 1.0;
+        break;
+      }
+      moved = std::max({moved, (r.tangent1 - result[w].tangent1).norm() / wrap.surface.size(),
+                        (r.tangent2 - result[w].tangent2).norm() / wrap.surface.size()});
+      result[w] = r;
+      v[k] = tangentVertex(data, wrap, w, 1, r.tangent1);
+      v[k + 1] = tangentVertex(data, wrap, w, 2, r.tangent2);
+    }
+    if (moved < 1e-13) break;
+  }
+}
+}  // namespace
+
 void evaluatePath(const Model& model, const multibody::TreeData& data, const MusclePath& path,
                   const Eigen::VectorXd& q, PathGeometry& out, const Eigen::VectorXd* qdot) {
   const int n = model.numCoordinates();
   out.length = 0.0;
   out.lengtheningSpeed = 0.0;
   out.momentArms.setZero(n);
-  std::vector<PointAtQ> active;
-  active.reserve(path.points.size());
-  for (const PathPoint& p : path.points)
-    if (isActive(p, q)) active.push_back(pointAt(model, p, q));
+  out.contacts.clear();
+  std::vector<Vertex> v;
+  v.reserve(path.points.size() + 2 * path.wraps.size());
+  for (size_t i = 0; i < path.points.size(); ++i)
+    if (isActive(path.points[i], q)) {
+      Vertex x;
+      x.point = pointAt(model, path.points[i], q);
+      x.pathIndex = static_cast<int>(i);
+      x.ground = multibody::stationPosition(data, x.point.station);
+      v.push_back(x);
+    }
+  if (!path.wraps.empty()) {
+    std::vector<SurfaceWrap> result(path.wraps.size());
+    for (int w = 0; w < static_cast<int>(path.wraps.size()); ++w) applyWrap(data, path, w, v, result);
+    settleChainedWraps(data, path, v, result);
+    for (size_t k = 0; k + 1 < v.size(); ++k)
+      if (isArc(v, k))
+        out.contacts.push_back(WrapContact{v[k].wrap, v[k].ground, v[k + 1].ground, result[v[k].wrap].arcLength});
+  }
 
   // dp/dq of a point: the station Jacobian plus the motion of the point
   // within its link, rotated to ground.
   auto jacobian = [&](const PointAtQ& p, Eigen::Matrix<double, 3, Eigen::Dynamic>& J) {
     multibody::stationJacobian(model.tree(), data, p.station, J);
     const PathPoint* source = p.source;
+    if (!source) return;
     const Eigen::Matrix3d R = p.station.node >= 0 ? data.rotation[p.station.node] : Eigen::Matrix3d::Identity();
     for (int i = 0; i < 3; ++i)
       if (source->movingCoordinate[i] >= 0) J.col(source->movingCoordinate[i]) += R * p.rate[i];
   };
   auto velocity = [&](const PointAtQ& p) -> Eigen::Vector3d {
-    Eigen::Vector3d v = multibody::stationVelocity(data, p.station);
+    Eigen::Vector3d vel = multibody::stationVelocity(data, p.station);
     const PathPoint* source = p.source;
+    if (!source) return vel;
     const Eigen::Matrix3d R = p.station.node >= 0 ? data.rotation[p.station.node] : Eigen::Matrix3d::Identity();
     for (int i = 0; i < 3; ++i)
-      if (source->movingCoordinate[i] >= 0) v += R * p.rate[i] * (*qdot)[source->movingCoordinate[i]];
-    return v;
+      if (source->movingCoordinate[i] >= 0) vel += R * p.rate[i] * (*qdot)[source->movingCoordinate[i]];
+    return vel;
   };
   Eigen::Matrix<double, 3, Eigen::Dynamic> Ja(3, n), Jb(3, n);
-  for (size_t i = 0; i + 1 < active.size(); ++i) {
-    const Eigen::Vector3d pa = multibody::stationPosition(data, active[i].station);
-    const Eigen::Vector3d pb = multibody::stationPosition(data, active[i + 1].station);
-    const Eigen::Vector3d d = pb - pa;
+  size_t contact = 0;
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    if (isArc(v, i)) {
+      // Held fixed in the surface's frame the arc keeps its length: it
+      // adds to the length but not to the moment arms or the speed.
+      out.length += out.contacts[contact++].arcLength;
+      continue;
+    }
+    const Eigen::Vector3d d = v[i + 1].ground - v[i].ground;
     const double len = d.norm();
     out.length += len;
     if (len <= 0.0) continue;  // coincident points: no direction, no moment arm
     const Eigen::Vector3d unit = d / len;
-    jacobian(active[i], Ja);
-    jacobian(active[i + 1], Jb);
+    jacobian(v[i].point, Ja);
+    jacobian(v[i + 1].point, Jb);
     out.momentArms -= (Jb - Ja).transpose() * unit;
-    if (qdot) out.lengtheningSpeed += unit.dot(velocity(active[i + 1]) - velocity(active[i]));
+    if (qdot) out.lengtheningSpeed += unit.dot(velocity(v[i + 1].point) - velocity(v[i].point));
   }
 }
 

@@ -48,6 +48,8 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& extensionPla
       {"predgait:limit_torque", {"predgait:coordinate"}},
       {"predgait:muscle", {"robot"}},
       {"predgait:point", {"predgait:muscle"}},
+      {"predgait:path_wrap", {"predgait:muscle"}},
+      {"predgait:wrap", {"robot"}},
       {"predgait:condition", {"predgait:point"}},
       {"predgait:location", {"predgait:point"}},
       {"predgait:constant", functionParents},
@@ -168,6 +170,10 @@ public:
       if (tag == "predgait:coordinate") parseCoordinateOverride(e);
     }
     finishCoordinates();
+
+    // Wrap surfaces first: muscles name them, wherever they stand in the file.
+    for (const XMLElement* e = robot_->FirstChildElement("predgait:wrap"); e; e = e->NextSiblingElement("predgait:wrap"))
+      parseWrap(e);
 
     for (const XMLElement* e = robot_->FirstChildElement(); e; e = e->NextSiblingElement()) {
       std::string_view tag = e->Name();
@@ -792,7 +798,7 @@ private:
   void parseMuscle(const XMLElement* e) {
     allowAttributes(e, {"name", "f_max", "l_opt", "l_ts", "alpha_opt", "v_max", "tau_act", "tau_deact",
                         "tendon_stiffness", "fiber_damping", "rigid_tendon", "rest_length", "k_mtu", "mirror"});
-    allowChildren(e, {"predgait:point"});
+    allowChildren(e, {"predgait:point", "predgait:path_wrap"});
     MuscleSpec m;
     m.name = requiredName(e, "name");
     m.where = where(e);
@@ -829,8 +835,83 @@ private:
     });
     if (!varies)
       fail(e, "every path point is on link " + inQuotes(m.path.front().link) + ": the muscle crosses no joint");
+    for (const XMLElement* w : children(e, "predgait:path_wrap")) m.wraps.push_back(pathWrap(w, static_cast<int>(m.path.size())));
     spec_.muscles.push_back(std::move(m));
     muscleElements_.push_back(e);
+  }
+
+  // ------------------------------------------------------------ wrapping
+  void parseWrap(const XMLElement* e) {
+    allowAttributes(e, {"name", "link", "type", "xyz", "rpy", "radius", "length", "dimensions", "quadrant"});
+    allowChildren(e, {});
+    WrapSurfaceSpec w;
+    w.name = requiredName(e, "name");
+    w.where = where(e);
+    checkUnique(e, spec_.wraps, w.name, "wrap");
+    w.link = requiredName(e, "link");
+    definedLink(e, w.link, "");
+    const std::string type(trim(requiredAttribute(e, "type")));
+    if (type == "cylinder") w.shape = WrapShape::Cylinder;
+    else if (type == "sphere") w.shape = WrapShape::Sphere;
+    else if (type == "ellipsoid") w.shape = WrapShape::Ellipsoid;
+    else fail(e, "type=" + inQuotes(type) + " must be cylinder, sphere or ellipsoid");
+    w.placement.translation = optionalVector(e, "xyz").value_or(Eigen::Vector3d::Zero());
+    w.placement.rotation = rotationFromRpy(optionalVector(e, "rpy").value_or(Eigen::Vector3d::Zero()));
+    // Each shape takes exactly its own dimensions: a stray one is a mistake.
+    auto only = [&](const char* attr, bool wanted) {
+      if (!wanted && e->Attribute(attr)) fail(e, std::string(attr) + "=" + inQuotes(e->Attribute(attr)) + " does not apply to a " + type);
+      return wanted;
+    };
+    if (only("radius", w.shape != WrapShape::Ellipsoid)) {
+      w.radius = requiredNumber(e, "radius");
+      requirePositive(e, "radius", w.radius);
+    }
+    if (only("length", w.shape == WrapShape::Cylinder)) {
+      w.length = requiredNumber(e, "length");
+      requirePositive(e, "length", w.length);
+    }
+    if (only("dimensions", w.shape == WrapShape::Ellipsoid)) {
+      w.dimensions = requiredVector(e, "dimensions");
+      if (!(w.dimensions.minCoeff() > 0.0))
+        fail(e, "dimensions=" + inQuotes(e->Attribute("dimensions")) + ": every semi-axis must be positive");
+    }
+    if (const char* q = e->Attribute("quadrant")) {
+      const std::optional<WrapQuadrant> quadrant = parseWrapQuadrant(q);
+      if (!quadrant) fail(e, "quadrant=" + inQuotes(q) + " must be all, +x, -x, +y, -y, +z or -z");
+      if (w.shape == WrapShape::Cylinder && quadrant->axis == 2)
+        fail(e, "quadrant=" + inQuotes(q) + " lies along the cylinder's axis (z); use all, +x, -x, +y or -y");
+      w.quadrant = *quadrant;
+    }
+    spec_.wraps.push_back(std::move(w));
+  }
+
+  PathWrapSpec pathWrap(const XMLElement* e, int numPoints) const {
+    allowAttributes(e, {"wrap", "range"});
+    allowChildren(e, {});
+    PathWrapSpec w;
+    w.wrap = requiredName(e, "wrap");
+    w.where = where(e);
+    if (!spec_.findWrap(w.wrap)) fail(e, tagOf(e) + "wrap " + inQuotes(w.wrap) + " is not defined by any <predgait:wrap>");
+    if (const char* text = e->Attribute("range")) {
+      const std::vector<std::string_view> tokens = splitWhitespace(text);
+      std::vector<int> v;
+      for (std::string_view token : tokens) {
+        double x = 0.0;
+        if (parseNumber(token, x) != NumberStatus::Ok || x != std::floor(x) || std::abs(x) > 1e6)
+          fail(e, tagOf(e) + "range=" + inQuotes(text) + ": " + inQuotes(token) + " is not a whole number");
+        v.push_back(static_cast<int>(x));
+      }
+      if (v.size() != 2) fail(e, tagOf(e) + "range=" + inQuotes(text) + " needs 2 numbers (first last), got " + std::to_string(v.size()));
+      for (int i : v)
+        if (i != -1 && (i < 1 || i > numPoints))
+          fail(e, tagOf(e) + "range=" + inQuotes(text) + ": " + std::to_string(i) + " is not a path point (1.." +
+                      std::to_string(numPoints) + ", or -1 for an open end)");
+      if (v[0] > 0 && v[1] > 0 && v[0] >= v[1])
+        fail(e, tagOf(e) + "range=" + inQuotes(text) + ": the first point must come before the last");
+      w.first = v[0];
+      w.last = v[1];
+    }
+    return w;
   }
 
   const std::string& definedCoordinate(const XMLElement* e, const std::string& name) const {

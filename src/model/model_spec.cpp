@@ -22,6 +22,28 @@ const CoordinateSpec* ModelSpec::findCoordinate(const std::string& n) const {
   return findByName(coordinates, n);
 }
 
+const WrapSurfaceSpec* ModelSpec::findWrap(const std::string& n) const { return findByName(wraps, n); }
+
+std::string wrapQuadrantName(const WrapQuadrant& q) {
+  if (!q.constrained()) return "all";
+  return std::string(q.sign > 0 ? "+" : "-") + static_cast<char>('x' + q.axis);
+}
+
+std::optional<WrapQuadrant> parseWrapQuadrant(const std::string& name) {
+  if (name == "all") return WrapQuadrant{};
+  if (name.size() != 2 || (name[0] != '+' && name[0] != '-') || name[1] < 'x' || name[1] > 'z') return std::nullopt;
+  return WrapQuadrant{name[1] - 'x', name[0] == '+' ? 1 : -1};
+}
+
+const char* wrapShapeName(WrapShape shape) {
+  switch (shape) {
+    case WrapShape::Cylinder: return "cylinder";
+    case WrapShape::Sphere: return "sphere";
+    case WrapShape::Ellipsoid: return "ellipsoid";
+  }
+  return "?";
+}
+
 std::string axisRedundancy(const std::vector<AxisSpec>& before, const AxisSpec& axis) {
   if (before.empty()) return "";
   if (axis.kind == AxisKind::Rotation) {

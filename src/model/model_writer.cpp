@@ -58,6 +58,7 @@ public:
     for (const LinkSpec& link : spec_.links) writeLink(link);
     for (const JointSpec& joint : spec_.joints) writeJoint(joint);
     for (const CoordinateSpec& c : spec_.coordinates) writeCoordinate(c);
+    for (const WrapSurfaceSpec& w : spec_.wraps) writeWrap(w);
     for (const MuscleSpec& m : spec_.muscles) writeMuscle(m);
     for (const ContactSpec& c : spec_.contacts) writeContact(c);
     for (const MotorSpec& m : spec_.motors) writeMotor(m);
@@ -238,6 +239,26 @@ private:
       }
       out_.CloseElement();
     }
+    for (const PathWrapSpec& w : m.wraps) {
+      out_.OpenElement("predgait:path_wrap");
+      attr("wrap", w.wrap);
+      if (w.first != -1 || w.last != -1) attr("range", std::to_string(w.first) + " " + std::to_string(w.last));
+      out_.CloseElement();
+    }
+    out_.CloseElement();
+  }
+
+  void writeWrap(const WrapSurfaceSpec& w) {
+    out_.OpenElement("predgait:wrap");
+    attr("name", w.name);
+    attr("link", w.link);
+    attr("type", wrapShapeName(w.shape));
+    attr("xyz", vec(w.placement.translation));
+    attr("rpy", vec(rpyOf(w.placement.rotation)));
+    if (w.shape != WrapShape::Ellipsoid) number("radius", w.radius);
+    if (w.shape == WrapShape::Cylinder) number("length", w.length);
+    if (w.shape == WrapShape::Ellipsoid) attr("dimensions", vec(w.dimensions));
+    attr("quadrant", wrapQuadrantName(w.quadrant));
     out_.CloseElement();
   }
 

@@ -986,18 +986,22 @@ private:
   void importPath(const XMLElement* f, MuscleSpec& m) {
     const XMLElement* path = child(f, "GeometryPath");
     if (!path) fail(f, component(f), "missing <GeometryPath>");
-    if (const XMLElement* wraps = child(path, "PathWrapSet"))
-      if (const XMLElement* objects = child(wraps, "objects"))
-        for (const XMLElement* w = objects->FirstChildElement(); w; w = w->NextSiblingElement()) importWrap(f, w);
     const XMLElement* set = child(path, "PathPointSet");
     const XMLElement* objects = set ? child(set, "objects") : nullptr;
+    // OpenSim's PathWrap ranges count the file's path points; predgait's
+    // count the points it keeps (some may be ignored or never active).
+    std::vector<int> kept;  // per file point, its index in m.path, -1 if dropped
     if (objects)
       for (const XMLElement* p = objects->FirstChildElement(); p; p = p->NextSiblingElement()) {
+        kept.push_back(-1);
         if (ignored(nameOf(p))) {
           recordIgnored(p, "left out of the path of " + m.name + " on request");
           continue;
         }
-        if (std::optional<PathPointSpec> point = pathPoint(p)) m.path.push_back(std::move(*point));
+        if (std::optional<PathPointSpec> point = pathPoint(p)) {
+          kept.back() = static_cast<int>(m.path.size());
+          m.path.push_back(std::move(*point));
+        }
       }
     const size_t fixed = static_cast<size_t>(
         std::count_if(m.path.begin(), m.path.end(), [](const PathPointSpec& p) { return !p.condition; }));
@@ -1005,9 +1009,13 @@ private:
       fail(objects ? objects : path, component(f),
            "the path needs at least 2 points that are always in it (origin and insertion), got " +
                std::to_string(fixed));
+    if (const XMLElement* wraps = child(path, "PathWrapSet"))
+      if (const XMLElement* wrapObjects = child(wraps, "objects"))
+        for (const XMLElement* w = wrapObjects->FirstChildElement(); w; w = w->NextSiblingElement())
+          importWrap(f, w, kept, m);
   }
 
-  void importWrap(const XMLElement* muscle, const XMLElement* w) {
+  void importWrap(const XMLElement* muscle, const XMLElement* w, const std::vector<int>& kept, MuscleSpec& m) {
     const std::string object = stringOf(w, "wrap_object");
     const XMLElement* wrapObject = findWrapObject(object);
     if (ignored(object) || ignored(nameOf(w))) {
@@ -1016,12 +1024,105 @@ private:
     }
     const std::string hint = "; --ignore " + (object.empty() ? nameOf(w) : object) +
                              " drops the wrapping and lets the path run straight";
-    if (wrapObject)
+    if (!wrapObject)
+      fail(w, component(muscle), "the path wraps over " + inQuotes(object) +
+                                     ", and no wrap object of that name is defined" + hint);
+    const std::string_view type = wrapObject->Name();
+    if (type != "WrapCylinder" && type != "WrapSphere" && type != "WrapEllipsoid")
       fail(w, component(muscle),
-           "not supported: the path wraps over " + std::string(wrapObject->Name()) + " " + inQuotes(object) +
-               " (line " + std::to_string(wrapObject->GetLineNum()) + "); predgait paths do not wrap yet" + hint);
-    fail(w, component(muscle), "not supported: the path wraps over " + inQuotes(object) +
-                                   ", and no wrap object of that name is defined" + hint);
+           "not supported: the path wraps over " + std::string(type) + " " + inQuotes(object) + " (line " +
+               std::to_string(wrapObject->GetLineNum()) +
+               "); predgait wraps over WrapCylinder, WrapSphere and WrapEllipsoid" + hint);
+    if (!booleanOr(wrapObject, "active", true)) {
+      recordIgnored(wrapObject, "inactive in the file (active false)");
+      return;
+    }
+    PathWrapSpec use;
+    use.wrap = object;
+    use.where = SourceLocation{file_, w->GetLineNum()};
+    if (const XMLElement* r = child(w, "range")) {
+      const std::vector<double> v = numbers(r);
+      if (v.size() != 2) fail(r, component(muscle), "<range> needs 2 numbers, got " + std::to_string(v.size()));
+      const int count = static_cast<int>(kept.size());
+      for (double x : v)
+        if (x != std::floor(x) || (x >= 1 && x > count))
+          fail(r, component(muscle), "<range> " + text::shortNumber(v[0]) + " " + text::shortNumber(v[1]) +
+                                         " of PathWrap over " + inQuotes(object) + ": " + text::shortNumber(x) +
+                                         " is not a point of the path (1.." + std::to_string(count) +
+                                         ", or -1 for an open end)");
+      if (v[0] >= 1 && v[1] >= 1 && v[0] >= v[1])
+        fail(r, component(muscle), "<range> of PathWrap over " + inQuotes(object) +
+                                       ": the first point must come before the last");
+      // An end on a dropped point moves inward to the nearest kept one.
+      auto mapEnd = [&](double x, int direction) {
+        if (x < 1) return -1;
+        for (int i = static_cast<int>(x) - 1; i >= 0 && i < count; i += direction)
+          if (kept[i] >= 0) return kept[i] + 1;
+        return direction > 0 ? static_cast<int>(m.path.size()) + 1 : 0;  // no kept point inside
+      };
+      use.first = mapEnd(v[0], 1);
+      use.last = mapEnd(v[1], -1);
+      if ((use.first > 0 && use.last > 0 && use.first >= use.last) || use.first > static_cast<int>(m.path.size()) ||
+          use.last == 0) {
+        recordIgnored(w, "its range holds no segment of the path predgait keeps");
+        return;
+      }
+    }
+    wrapSurface(wrapObject);
+    m.wraps.push_back(use);
+  }
+
+  // The wrap object as a WrapSurfaceSpec (once, however many paths use it).
+  void wrapSurface(const XMLElement* o) {
+    const std::string name = nameOf(o);
+    if (spec_.findWrap(name)) return;
+    WrapSurfaceSpec w;
+    w.name = name;
+    w.where = SourceLocation{file_, o->GetLineNum()};
+    const std::string_view type = o->Name();
+    // OpenSim 4 keeps a body's wrap objects in its WrapObjectSet; newer
+    // files may name the frame with a socket.
+    BodyFrame f;
+    if (child(o, "socket_frame")) {
+      f = socketFrame(o, "socket_frame");
+    } else {
+      const XMLElement* owner = o;
+      while (owner && std::string_view(owner->Name()) != "Body" && std::string_view(owner->Name()) != "Ground")
+        owner = owner->Parent() ? owner->Parent()->ToElement() : nullptr;
+      if (!owner) fail(o, component(o), "a wrap object must belong to a Body's <WrapObjectSet> or name its <socket_frame>");
+      f = frame(owner);
+    }
+    const auto [link, X] = frameInLink(f);
+    w.link = link;
+    RigidTransform local;
+    local.translation = vector3Or(o, "translation", Eigen::Vector3d::Zero());
+    local.rotation = bodyFixedXyz(vector3Or(o, "xyz_body_rotation", Eigen::Vector3d::Zero()));
+    w.placement = compose(X, local);
+    if (type == "WrapCylinder") {
+      w.shape = WrapShape::Cylinder;
+      w.radius = positive(o, "radius", -1.0);
+      w.length = positive(o, "length", 1.0);  // OpenSim's default length
+    } else if (type == "WrapSphere") {
+      w.shape = WrapShape::Sphere;
+      w.radius = positive(o, "radius", -1.0);
+    } else {
+      w.shape = WrapShape::Ellipsoid;
+      const XMLElement* d = child(o, "dimensions");
+      if (!d) fail(o, component(o), "missing <dimensions>");
+      w.dimensions = vector3(d);
+      if (!(w.dimensions.minCoeff() > 0.0)) fail(d, component(o), "<dimensions> must all be positive");
+    }
+    std::string quadrant(stringOf(o, "quadrant"));
+    for (char& c : quadrant) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (quadrant.empty()) quadrant = "all";
+    if (quadrant.size() == 1) quadrant = "+" + quadrant;  // OpenSim reads "x" as "+x"
+    const std::optional<WrapQuadrant> q = parseWrapQuadrant(quadrant);
+    if (!q) fail(child(o, "quadrant"), component(o), "<quadrant> " + inQuotes(stringOf(o, "quadrant")) +
+                                                         " must be all, +x, -x, +y, -y, +z or -z");
+    if (w.shape == WrapShape::Cylinder && q->axis == 2)
+      unsupported(o, "<quadrant> along the cylinder's axis (z)");
+    w.quadrant = *q;
+    spec_.wraps.push_back(std::move(w));
   }
 
   const XMLElement* findWrapObject(const std::string& name) const {

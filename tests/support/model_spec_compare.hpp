@@ -81,6 +81,12 @@ inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
     EXPECT_EQ(x.restLength, y.restLength) << x.name;
     EXPECT_EQ(x.passiveStiffness, y.passiveStiffness) << x.name;
     EXPECT_EQ(x.mirror, y.mirror) << x.name;
+    ASSERT_EQ(x.wraps.size(), y.wraps.size()) << x.name;
+    for (size_t k = 0; k < x.wraps.size(); ++k) {
+      EXPECT_EQ(x.wraps[k].wrap, y.wraps[k].wrap) << x.name;
+      EXPECT_EQ(x.wraps[k].first, y.wraps[k].first) << x.name;
+      EXPECT_EQ(x.wraps[k].last, y.wraps[k].last) << x.name;
+    }
     ASSERT_EQ(x.path.size(), y.path.size()) << x.name;
     for (size_t k = 0; k < x.path.size(); ++k) {
       const PathPointSpec &p = x.path[k], &q = y.path[k];
@@ -99,6 +105,19 @@ inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
         EXPECT_TRUE(p.moving[c]->function == q.moving[c]->function) << x.name << " point " << k << " axis " << c;
       }
     }
+  }
+  ASSERT_EQ(a.wraps.size(), b.wraps.size());
+  for (size_t i = 0; i < a.wraps.size(); ++i) {
+    const WrapSurfaceSpec &x = a.wraps[i], &y = b.wraps[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.link, y.link) << x.name;
+    EXPECT_EQ(x.shape, y.shape) << x.name;
+    EXPECT_EQ(x.placement.translation, y.placement.translation) << x.name;
+    EXPECT_LT((x.placement.rotation - y.placement.rotation).norm(), kRound) << x.name;
+    EXPECT_EQ(x.radius, y.radius) << x.name;
+    EXPECT_EQ(x.length, y.length) << x.name;
+    EXPECT_EQ(x.dimensions, y.dimensions) << x.name;
+    EXPECT_TRUE(x.quadrant == y.quadrant) << x.name;
   }
   ASSERT_EQ(a.contacts.size(), b.contacts.size());
   for (size_t i = 0; i < a.contacts.size(); ++i) {

@@ -5,8 +5,11 @@
 // moving (location components that are functions of coordinates), as
 // OpenSim's ConditionalPathPoint and MovingPathPoint. Length, lengthening
 // speed and moment arms (r_j = -dl/dq_j) are computed exactly from the
-// skeleton's station kinematics and the functions' derivatives. These are
-// the "true" geometry the polynomials of muscle_geometry.hpp are fitted to.
+// skeleton's station kinematics and the functions' derivatives. A path may
+// wrap over surfaces fixed in links (wrap_surface.hpp); its moment arms stay
+// exact because the wrapped length is a minimum over the tangent points
+// (docs/muscle-wrapping.md). These are the "true" geometry the polynomials
+// of muscle_geometry.hpp are fitted to.
 #include <array>
 #include <optional>
 #include <string>
@@ -14,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "predgait/geometry/wrap_surface.hpp"
 #include "predgait/model/coordinate_function.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/multibody/tree_data.hpp"
@@ -32,14 +36,26 @@ struct PathPoint {
   bool dependsOnCoordinates() const;
 };
 
+/// A wrap surface a path uses, resolved to the kinematic tree.
+struct PathWrap {
+  std::string name;
+  WrapSurface surface;
+  int node = -1;                  ///< the tree node carrying the surface's link (-1: ground)
+  RigidTransform surfaceInNode;   ///< the surface frame in the node frame
+  int first = 0;                  ///< 0-based range of path points it applies to
+  int last = 0;
+};
+
 /// One MTU's path in tree terms, with the coordinates it spans.
 struct MusclePath {
   std::string name;
   std::vector<PathPoint> points;
+  std::vector<PathWrap> wraps;  ///< applied in this order
   /// Coordinates whose motion changes the path (ascending): the tree
   /// coordinates between the links of points that can be consecutive (some
-  /// conditional points between them inactive), and the coordinates that
-  /// move points or switch them.
+  /// conditional points between them inactive), between a wrap surface's
+  /// link and the points in its range, and the coordinates that move points
+  /// or switch them.
   std::vector<int> spannedCoordinates;
   /// True if a point is conditional or moving: evaluation needs q.
   bool dependsOnCoordinates() const;
@@ -49,10 +65,19 @@ struct MusclePath {
 MusclePath musclePath(const Model& model, int muscle);
 std::vector<MusclePath> musclePaths(const Model& model);
 
+/// Where a path touches a wrap surface at the last evaluation.
+struct WrapContact {
+  int wrap = -1;  ///< index into MusclePath::wraps
+  Eigen::Vector3d tangent1 = Eigen::Vector3d::Zero();  ///< in ground
+  Eigen::Vector3d tangent2 = Eigen::Vector3d::Zero();
+  double arcLength = 0.0;
+};
+
 struct PathGeometry {
   double length = 0.0;
   double lengtheningSpeed = 0.0;
   Eigen::VectorXd momentArms;  ///< over all model coordinates; zero outside the spanned ones
+  std::vector<WrapContact> contacts;  ///< the wraps in effect, in path order
 };
 
 /// Length and moment arms at q from a TreeData on which
@@ -60,6 +85,9 @@ struct PathGeometry {
 /// having run) also the lengthening speed. Conditional points are in the
 /// path while lower <= q_c <= upper; moving points evaluate their
 /// functions at q clamped to the coordinate's range (as OpenSim does).
+/// Each wrap (in order) replaces one straight segment in its range by
+/// P -> T1 -> surface -> T2 -> S, as OpenSim chooses it: the first segment
+/// that crosses the surface, else the constrained wrap that adds least.
 void evaluatePath(const Model& model, const multibody::TreeData& data, const MusclePath& path,
                   const Eigen::VectorXd& q, PathGeometry& out, const Eigen::VectorXd* qdot = nullptr);
 

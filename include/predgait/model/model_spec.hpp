@@ -113,12 +113,59 @@ struct PathPointSpec {
   bool isMoving() const { return moving[0] || moving[1] || moving[2]; }
 };
 
+/// The side of a wrap surface a path must pass (OpenSim's `quadrant`):
+/// axis -1 for "all" (unconstrained), else 0/1/2 for x/y/z of the surface
+/// frame with sign +1 or -1.
+struct WrapQuadrant {
+  int axis = -1;
+  int sign = 0;
+  bool constrained() const { return axis >= 0; }
+  bool operator==(const WrapQuadrant& o) const { return axis == o.axis && sign == o.sign; }
+};
+
+/// "all", "+x", "-x", "+y", "-y", "+z", "-z".
+std::string wrapQuadrantName(const WrapQuadrant& q);
+/// The quadrant of such a name; nothing for any other text.
+std::optional<WrapQuadrant> parseWrapQuadrant(const std::string& name);
+
+enum class WrapShape { Cylinder, Sphere, Ellipsoid };
+
+/// "cylinder", "sphere", "ellipsoid".
+const char* wrapShapeName(WrapShape shape);
+
+/// A wrap surface fixed in a link (OpenSim's WrapCylinder, WrapSphere,
+/// WrapEllipsoid). The surface frame is `placement` in the link frame; the
+/// surface is centred on its origin, a cylinder's axis is its z axis.
+struct WrapSurfaceSpec {
+  std::string name;
+  std::string link;
+  WrapShape shape = WrapShape::Sphere;
+  RigidTransform placement;  ///< surface frame in the link frame
+  double radius = 0.0;       ///< sphere and cylinder, m
+  double length = 0.0;       ///< cylinder, m (along its z axis, centred)
+  Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();  ///< ellipsoid semi-axes along x, y, z, m
+  WrapQuadrant quadrant;
+  SourceLocation where;
+};
+
+/// A muscle path's use of a wrap surface (OpenSim's PathWrap): the wrap
+/// applies to the path between path points `first` and `last` (1-based
+/// indices into MuscleSpec::path; -1 leaves that end open: the first or
+/// last point).
+struct PathWrapSpec {
+  std::string wrap;  ///< a WrapSurfaceSpec name
+  int first = -1;
+  int last = -1;
+  SourceLocation where;
+};
+
 /// A muscle-tendon unit. Parameters follow the DeGrooteFregly2016 muscle;
 /// the simple tanh model uses maxIsometricForce (or a multiple of body
 /// weight set on the problem) and restLength / passiveStiffness.
 struct MuscleSpec {
   std::string name;
   std::vector<PathPointSpec> path;  ///< origin, via points..., insertion (>= 2)
+  std::vector<PathWrapSpec> wraps;  ///< applied in this order
   double maxIsometricForce = 0.0;   ///< F_max, N
   double optimalFiberLength = 0.0;  ///< l_opt, m
   double tendonSlackLength = 0.0;   ///< l_ts, m
@@ -198,6 +245,7 @@ struct ModelSpec {
   std::vector<LinkSpec> links;            ///< in file order
   std::vector<JointSpec> joints;          ///< in file order
   std::vector<CoordinateSpec> coordinates;  ///< in the order of the joints' axes
+  std::vector<WrapSurfaceSpec> wraps;
   std::vector<MuscleSpec> muscles;
   std::vector<ContactSpec> contacts;
   std::vector<MotorSpec> motors;
@@ -206,6 +254,7 @@ struct ModelSpec {
   const LinkSpec* findLink(const std::string& name) const;
   const JointSpec* findJoint(const std::string& name) const;
   const CoordinateSpec* findCoordinate(const std::string& name) const;
+  const WrapSurfaceSpec* findWrap(const std::string& name) const;
 };
 
 /// Why appending `axis` to a joint's axes `before` would make coordinates
