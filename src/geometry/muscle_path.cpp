@@ -215,22 +215,24 @@ void applyWrap(const multibody::TreeData& data, const MusclePath& path, int w, s
 }
 
 // Where a wrap's neighbour is another wrap's tangent point, each wrap was
-// solved with its neighbour not yet final. Re-solving each with its current
-// neighbours until the tangent points stop moving makes the path stationary
-// in all tangent points together, which the exact moment arms rest on.
+// solved with its neighbour not yet final. Re-solving every wrap with its
+// current neighbours until the tangent points stop moving makes the path
+// stationary in all tangent points together, which the exact moment arms
+// rest on. A wrap that no longer wraps leaves the path, and the others are
+// solved again without it.
 void settleChainedWraps(const multibody::TreeData& data, const MusclePath& path, std::vector<Vertex>& v,
                         std::vector<SurfaceWrap>& result) {
-  auto chained = [&]() {
-    for (size_t k = 0; k < v.size(); ++k)
-      if (v[k].wrap >= 0 && ((v[k].end == 1 && k > 0 && v[k - 1].wrap >= 0) ||
-                             (v[k].end == 2 && k + 1 < v.size() && v[k + 1].wrap >= 0)))
-        return true;
-    return false;
-  };
-  for (int iteration = 0; iteration < 200 && chained(); ++iteration) {
+  bool chained = false;
+  for (size_t k = 0; k + 1 < v.size(); ++k)
+    if (v[k].wrap >= 0 && v[k].end == 2 && v[k + 1].wrap >= 0) chained = true;
+  if (!chained) return;
+  for (int iteration = 0; iteration < 200; ++iteration) {
     double moved = 0.0;
-    for (size_t k = 1; k + 2 < v.size(); ++k) {
-      if (!isArc(v, k)) continue;
+    for (size_t k = 1; k + 2 < v.size();) {
+      if (!isArc(v, k)) {
+        ++k;
+        continue;
+      }
       const int w = v[k].wrap;
       const PathWrap& wrap = path.wraps[w];
       const SurfaceFrame frame = surfaceFrame(data, wrap);
@@ -240,16 +242,18 @@ void settleChainedWraps(const multibody::TreeData& data, const MusclePath& path,
         v.erase(v.begin() + k, v.begin() + k + 2);
         result[w] = SurfaceWrap();
         moved = 1.0;
-        break;
+        continue;
       }
       moved = std::max({moved, (r.tangent1 - result[w].tangent1).norm() / wrap.surface.size(),
                         (r.tangent2 - result[w].tangent2).norm() / wrap.surface.size()});
       result[w] = r;
       v[k] = tangentVertex(data, wrap, w, 1, r.tangent1);
       v[k + 1] = tangentVertex(data, wrap, w, 2, r.tangent2);
+      k += 2;
     }
-    if (moved < 1e-13) break;
+    if (moved < 1e-13) return;
   }
+  throw Error("muscle " + path.name + ": the wraps over consecutive surfaces did not settle in 200 rounds");
 }
 }  // namespace
 

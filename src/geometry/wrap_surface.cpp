@@ -42,18 +42,25 @@ CircleArc circleArc(const Vector2d& p, const Vector2d& s, double R, int sense) {
 }
 
 // Which way round: the shorter, unless a quadrant steers the path towards
-// `toward` (a direction in the plane); then the arc that passes it (the
-// shorter if both do, else the one whose middle leans furthest its way).
+// `toward` (a direction in the plane). Then, as OpenSim picks tangent
+// points on the allowed side, an arc qualifies if a tangent point lies on
+// that side or the arc passes the direction itself; the shorter qualifying
+// arc wins (else the one whose middle leans furthest that way). Judging by
+// the tangent points too keeps the choice steady where a tangent point
+// sits right at the steering direction.
 CircleArc pickArc(const Vector2d& p, const Vector2d& s, double R, const Vector2d* toward) {
   const CircleArc a = circleArc(p, s, R, 1), b = circleArc(p, s, R, -1);
   const CircleArc& shorter = a.sweep <= b.sweep ? a : b;
   if (!toward || toward->norm() < 1e-9) return shorter;
   const double beta = std::atan2(toward->y(), toward->x());
-  auto passes = [&](const CircleArc& c) { return wrapAngle(c.sense * (beta - c.phi1)) <= c.sweep; };
-  const bool pa = passes(a), pb = passes(b);
-  if (pa && pb) return shorter;
-  if (pa) return a;
-  if (pb) return b;
+  auto side = [&](double angle) { return Vector2d(std::cos(angle), std::sin(angle)).dot(*toward) > 0.0; };
+  auto qualifies = [&](const CircleArc& c) {
+    return side(c.phi1) || side(c.phi2) || wrapAngle(c.sense * (beta - c.phi1)) <= c.sweep;
+  };
+  const bool qa = qualifies(a), qb = qualifies(b);
+  if (qa && qb) return shorter;
+  if (qa) return a;
+  if (qb) return b;
   auto lean = [&](const CircleArc& c) {
     const double mid = c.phi1 + c.sense * 0.5 * c.sweep;
     return Vector2d(std::cos(mid), std::sin(mid)).dot(*toward);
