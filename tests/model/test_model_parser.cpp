@@ -255,6 +255,9 @@ TEST(ModelParser, DocumentedExampleParses) {
   EXPECT_EQ(m.name, "hopper");
   EXPECT_EQ(m.coordinates.size(), 5u);
   EXPECT_EQ(m.muscles.size(), 1u);
+  ASSERT_EQ(m.wraps.size(), 1u);
+  ASSERT_EQ(m.muscles[0].wraps.size(), 1u);
+  EXPECT_EQ(m.muscles[0].wraps[0].first, 2);
   EXPECT_EQ(m.contacts.size(), 1u);
   EXPECT_EQ(m.motors.size(), 1u);
   EXPECT_EQ(m.findCoordinate("knee_angle")->damping, 0.2);  // override beats <dynamics>
@@ -442,6 +445,19 @@ const BadModel kBadModels[] = {
     {"misplaced_predgait_element", "predgait:point", "belongs inside <predgait:muscle>, not <robot>"},
     {"bad_mirror_sign", "predgait:coordinate name=\"knee_r\"", "mirror_sign=\"2\" must be +1 or -1"},
     {"missing_namespace", "joint name=\"ground_pelvis\"", "need xmlns:predgait="},
+    {"wrap_unknown_link", "predgait:wrap name=\"knee_cap\"", "link \"femur_r\" is not defined"},
+    {"wrap_nonpositive_radius", "predgait:wrap name=\"knee_cap\"", "radius=\"0\" must be positive"},
+    {"wrap_unknown_quadrant", "predgait:wrap name=\"knee_cap\"", "quadrant=\"+w\" must be all, +x, -x, +y, -y, +z or -z"},
+    {"wrap_unknown_type", "predgait:wrap name=\"knee_cap\"", "type=\"torus\" must be cylinder, sphere or ellipsoid"},
+    {"wrap_quadrant_along_axis", "predgait:wrap name=\"knee_cap\"", "lies along the cylinder's axis"},
+    {"wrap_bad_dimensions", "predgait:wrap name=\"knee_cap\"", "every semi-axis must be positive"},
+    {"wrap_stray_attribute", "predgait:wrap name=\"knee_cap\"", "length=\"0.1\" does not apply to a sphere"},
+    {"wrap_missing_length", "predgait:wrap name=\"knee_cap\"", "missing required attribute \"length\""},
+    {"duplicate_wrap", "predgait:wrap name=\"knee_cap\"", "duplicate wrap name \"knee_cap\""},
+    {"path_wrap_unknown", "predgait:muscle name=\"vasti_r\"", "<predgait:path_wrap> wrap \"kneecap\" is not defined"},
+    {"path_wrap_beyond_path", "predgait:muscle name=\"vasti_r\"", "range=\"1 3\": 3 is not a path point (1..2"},
+    {"path_wrap_range_order", "predgait:muscle name=\"vasti_r\"", "the first point must come before the last"},
+    {"path_wrap_range_not_integer", "predgait:muscle name=\"vasti_r\"", "\"1.5\" is not a whole number"},
     // what only urdfdom objects to (a malformed <visual>): its reason, with the file
     {"urdfdom_rejects", "robot name=\"base\"", "urdfdom"},
 };

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "model_spec_compare.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/model/model.hpp"
@@ -137,3 +139,33 @@ TEST(ModelWriter, BadPathPointElementsNameElementAndLine) {
 }
 
 }  // namespace
+
+TEST(ModelWriter, WrapSurfacesRoundTrip) {
+  const predgait::ModelSpec spec =
+      predgait::parseModelFile(std::string(PREDGAIT_TEST_DATA_DIR) + "/good_models/wrapped_leg.urdf");
+  ASSERT_EQ(spec.wraps.size(), 4u);
+  const predgait::WrapSurfaceSpec& knee = spec.wraps[0];
+  EXPECT_EQ(knee.name, "knee_cylinder");
+  EXPECT_EQ(knee.shape, predgait::WrapShape::Cylinder);
+  EXPECT_EQ(knee.radius, 0.025);
+  EXPECT_EQ(knee.length, 0.12);
+  EXPECT_EQ(predgait::wrapQuadrantName(knee.quadrant), "+x");
+  const predgait::WrapSurfaceSpec& condyles = spec.wraps[2];
+  EXPECT_EQ(condyles.shape, predgait::WrapShape::Ellipsoid);
+  EXPECT_EQ(condyles.dimensions, Eigen::Vector3d(0.03, 0.022, 0.04));
+  EXPECT_LT((condyles.placement.rotation -
+             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix()).norm(), 1e-15);
+  EXPECT_EQ(predgait::wrapQuadrantName(condyles.quadrant), "all");
+  const predgait::MuscleSpec& gastrocnemius = spec.muscles.at(1);
+  ASSERT_EQ(gastrocnemius.wraps.size(), 1u);
+  EXPECT_EQ(gastrocnemius.wraps[0].wrap, "condyles");
+  EXPECT_EQ(gastrocnemius.wraps[0].first, 1);
+  EXPECT_EQ(gastrocnemius.wraps[0].last, 2);
+  EXPECT_EQ(spec.muscles.at(3).wraps.size(), 2u);
+  EXPECT_EQ(spec.muscles.at(3).wraps[1].first, -1);
+  expectRoundTrip(spec);
+  // The written text names them as the format does.
+  const std::string text = predgait::writeModelString(spec);
+  EXPECT_NE(text.find("<predgait:wrap name=\"condyles\" link=\"thigh\" type=\"ellipsoid\""), std::string::npos);
+  EXPECT_NE(text.find("<predgait:path_wrap wrap=\"condyles\" range=\"1 2\"/>"), std::string::npos);
+}
