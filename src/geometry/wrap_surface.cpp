@@ -381,14 +381,19 @@ SurfaceWrap wrapEllipsoid(const Vector3d& a, const WrapQuadrant& quadrant, const
   best.total = std::numeric_limits<double>::infinity();
   for (const Eigen::VectorXd& z0 : starts) {
     const Shot coarse = shoot(z0, 0.05, 8);
-    if (coarse.residual < 1e-6 * a.maxCoeff() && coarse.total < best.total) best = coarse;
+    if (coarse.residual < 1e-4 * a.maxCoeff() && coarse.total < best.total) best = coarse;
   }
-  if (!std::isfinite(best.total))
-    throw Error("ellipsoid wrap: the geodesic from P to S did not converge");
+  auto where = [&]() {
+    auto v = [](const Vector3d& x) {
+      return "(" + text::shortNumber(x.x()) + ", " + text::shortNumber(x.y()) + ", " + text::shortNumber(x.z()) + ")";
+    };
+    return " (semi-axes " + v(a) + ", P " + v(p) + ", S " + v(s) + ")";
+  };
+  if (!std::isfinite(best.total)) throw Error("ellipsoid wrap: the geodesic from P to S did not converge" + where());
   const Shot fine = shoot(best.z, 0.003, 32);
   if (fine.residual > 1e-9 * a.maxCoeff() || !std::isfinite(fine.total))
     throw Error("ellipsoid wrap: the geodesic from P to S did not converge (residual " +
-                text::shortNumber(fine.residual) + " m)");
+                text::shortNumber(fine.residual) + " m)" + where());
   const Eigen::VectorXd z = fine.z;
   const int steps = fine.steps;
   SurfaceWrap out;

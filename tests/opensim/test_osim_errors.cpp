@@ -36,7 +36,15 @@ const BadOsim kBadFiles[] = {
     {"unsupported_path_point", "CustomPathPoint name=\"vasti-P3\"", "not supported"},
     {"unsupported_function", "MovingPathPoint name=\"vasti-P2\"", "not supported: function type PiecewiseLinearFunction"},
     {"spline_lengths", "MovingPathPoint name=\"vasti-P2\"", "as many y values as x values"},
-    {"path_wrap", "DeGrooteFregly2016Muscle name=\"vasti\"", "not supported: the path wraps over WrapCylinder \"knee_cap\""},
+    {"wrap_torus", "DeGrooteFregly2016Muscle name=\"vasti\"",
+     "not supported: the path wraps over WrapTorus \"knee_cap\" (line 18); predgait wraps over WrapCylinder, "
+     "WrapSphere and WrapEllipsoid; --ignore knee_cap"},
+    {"wrap_double_cylinder", "DeGrooteFregly2016Muscle name=\"vasti\"",
+     "not supported: the path wraps over WrapDoubleCylinderObst \"knee_cap\" (line 18)"},
+    {"wrap_unknown", "DeGrooteFregly2016Muscle name=\"vasti\"",
+     "the path wraps over \"kneecap\", and no wrap object of that name is defined"},
+    {"wrap_range", "DeGrooteFregly2016Muscle name=\"vasti\"", "<range> 1 5 of PathWrap over \"knee_cap\": 5 is not a point of the path (1..2"},
+    {"wrap_negative_radius", "WrapSphere name=\"knee_cap\"", "<radius> must be positive"},
     {"unknown_socket", "PathPoint name=\"vasti-P1\"", "\"/bodyset/femur\" names no component"},
     {"tilted_half_space", "ContactHalfSpace name=\"floor\"", "does not face +y"},
     {"locked_actuated", "CoordinateActuator name=\"hip_motor\"", "\"hip_flexion\" is locked"},
@@ -77,9 +85,13 @@ TEST(OsimErrors, AnUnsupportedComponentCanBeIgnored) {
   ASSERT_EQ(spec.ignoredComponents.size(), 1u);
   EXPECT_EQ(spec.ignoredComponents[0].type, "PointActuator");
   EXPECT_EQ(spec.ignoredComponents[0].name, "pusher");
+  // An unsupported wrap object can be left out too: the path runs straight past it.
   options.ignore = {"knee_cap"};
-  const predgait::ModelSpec wrapped = predgait::importOsimFile(dataPath("bad_osim/path_wrap.osim"), options);
-  EXPECT_EQ(wrapped.ignoredComponents.at(0).type, "WrapCylinder");
+  const predgait::ModelSpec wrapped = predgait::importOsimFile(dataPath("bad_osim/wrap_torus.osim"), options);
+  EXPECT_EQ(wrapped.ignoredComponents.at(0).type, "WrapTorus");
+  EXPECT_EQ(wrapped.ignoredComponents.at(0).name, "knee_cap");
+  EXPECT_TRUE(wrapped.wraps.empty());
+  EXPECT_TRUE(wrapped.muscles.at(0).wraps.empty());
 }
 
 TEST(OsimErrors, UnreadableFilesAreNamed) {

@@ -7,6 +7,8 @@
 // HuntCrossleyForce mapping reproduces Simbody's own HuntCrossleyForce.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 #include <string>
@@ -130,19 +132,23 @@ TEST(OsimImport, WithoutTheIgnoreListTheUnsupportedComponentsAreErrors) {
     predgait::importOsimFile(kMechanism);
     FAIL() << "accepted";
   } catch (const predgait::InputError& e) {
-    EXPECT_EQ(e.element(), "DeGrooteFregly2016Muscle name=\"flexor\"");
-    EXPECT_NE(e.message().find("WrapCylinder \"arm_wrap\""), std::string::npos) << e.what();
-    EXPECT_NE(e.message().find("--ignore arm_wrap"), std::string::npos) << e.what();
-  }
-  predgait::OsimImportOptions options;
-  options.ignore = {"arm_wrap"};
-  try {
-    predgait::importOsimFile(kMechanism, options);
-    FAIL() << "accepted";
-  } catch (const predgait::InputError& e) {
     EXPECT_EQ(e.element(), "PointActuator name=\"pusher\"");
     EXPECT_EQ(e.message().rfind("not supported", 0), 0u) << e.what();
   }
+  // The wrap cylinder is imported unless it is left out.
+  predgait::OsimImportOptions options;
+  options.ignore = {"pusher"};
+  const predgait::ModelSpec wrapped = predgait::importOsimFile(kMechanism, options);
+  ASSERT_EQ(wrapped.wraps.size(), 1u);
+  EXPECT_EQ(wrapped.wraps[0].name, "arm_wrap");
+  EXPECT_EQ(wrapped.wraps[0].link, "arm");
+  EXPECT_EQ(wrapped.wraps[0].radius, 0.03);
+  EXPECT_EQ(wrapped.wraps[0].length, 0.1);
+  const auto flexor = std::find_if(wrapped.muscles.begin(), wrapped.muscles.end(),
+                                   [](const predgait::MuscleSpec& m) { return m.name == "flexor"; });
+  ASSERT_NE(flexor, wrapped.muscles.end());
+  ASSERT_EQ(flexor->wraps.size(), 1u);
+  EXPECT_EQ(flexor->wraps[0].wrap, "arm_wrap");
   options.ignore = {"arm_wrap", "pusher", "nothing_of_that_name"};
   EXPECT_THROW(predgait::importOsimFile(kMechanism, options), predgait::InputError);
   options.ignore = {"arm_wrap", "pusher", "base"};
