@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 
+#include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/multibody/kinematics.hpp"
@@ -167,5 +168,19 @@ TEST(WrappedMusclePath, TheWrapLinksCoordinatesAreSpanned) {
     std::vector<std::string> names;
     for (int c : path.spannedCoordinates) names.push_back(model.coordinate(c).name);
     EXPECT_EQ(names, (std::vector<std::string>{"hip_flexion", "hip_adduction", "hip_rotation", "knee"}));
+  }
+}
+
+TEST(WrappedMusclePath, PolynomialsFitTheWrappedPathsWithinThreeMillimetres) {
+  const predgait::Model model = predgait::Model::fromFile(dataPath("good_models/wrapped_leg.urdf"));
+  geo::MuscleGeometrySettings settings;  // 5000 postures, 3 mm on lengths and moment arms
+  const geo::MuscleGeometrySet set = geo::fitMuscleGeometry(model, settings);
+  ASSERT_EQ(set.muscles.size(), 4u);
+  for (const geo::MuscleGeometry& m : set.muscles) {
+    EXPECT_TRUE(m.fit.converged) << m.name << ": " << m.fit.message;
+    EXPECT_LE(m.fit.rmseLength, 0.003) << m.name;
+    EXPECT_LE(m.fit.rmseMomentArm.maxCoeff(), 0.003) << m.name;
+    std::cout << m.name << ": order " << m.fit.order << ", RMSE length " << 1e3 * m.fit.rmseLength
+              << " mm, worst moment arm " << 1e3 * m.fit.rmseMomentArm.maxCoeff() << " mm\n";
   }
 }
