@@ -370,19 +370,42 @@ SurfaceWrap wrapEllipsoid(const Vector3d& a, const WrapQuadrant& quadrant, const
     for (size_t k = 1; k < guessCurve.size(); ++k) z[1] += (guessCurve[k] - guessCurve[k - 1]).cwiseProduct(a).norm();
     starts.push_back(z);
   }
+  // Starts in planes turned about the segment. The base start follows the
+  // side the scaled sphere chose and is taken as it converges. Where it
+  // does not, a steered path takes, in each turned plane, the way round
+  // towards the constrained side, and prefers geodesics that reach that
+  // side (a tangent point or the middle there).
+  Vector3d steer = Vector3d::Zero();
+  if (steered) steer[quadrant.axis] = quadrant.sign;
+  auto reachesSide = [&](const Shot& shot) {
+    const GeodesicState from = start(shot.z[0]);
+    const GeodesicState middle = integrateGeodesic(inv2, from, 0.5 * shot.z[1], std::max(1, shot.steps / 2), nullptr);
+    const GeodesicState end = integrateGeodesic(inv2, from, shot.z[1], shot.steps, nullptr);
+    return onConstrainedSide(quadrant, from.x) || onConstrainedSide(quadrant, middle.x) ||
+           onConstrainedSide(quadrant, end.x);
+  };
+  Shot best, fallback;
+  best.total = fallback.total = std::numeric_limits<double>::infinity();
+  auto consider = [&](const Eigen::VectorXd& z0, bool checkSide) {
+    const Shot coarse = shoot(z0, 0.05, 8);
+    if (!(coarse.residual < 1e-4 * a.maxCoeff())) return;
+    if (coarse.total < fallback.total) fallback = coarse;
+    if (coarse.total < best.total && (!checkSide || reachesSide(coarse))) best = coarse;
+  };
+  consider(starts.front(), false);
   const bool round = (a.maxCoeff() - amin) < 1e-12 * a.maxCoeff();
-  if (!steered && !round) {
+  if (!round && (!steered || !std::isfinite(best.total))) {
     const Vector3d line = (ss - ps).normalized();
     const Vector3d side = line.cross(n0).normalized();
-    for (const double angle : {-kPi / 3.0, -kPi / 6.0, kPi / 6.0, kPi / 3.0, kPi / 2.0})
-      starts.push_back(guess((std::cos(angle) * n0 + std::sin(angle) * side).normalized(), nullptr));
+    auto turned = [&](double angle) {
+      const Vector3d normal = (std::cos(angle) * n0 + std::sin(angle) * side).normalized();
+      const Vector3d f1 = (ps - normal.dot(ps) * normal).normalized(), f2 = normal.cross(f1);
+      const Vector2d toward(steer.dot(f1), steer.dot(f2));
+      consider(guess(normal, steered ? &toward : nullptr), steered);
+    };
+    for (const double angle : {-kPi / 3.0, -kPi / 6.0, kPi / 6.0, kPi / 3.0, kPi / 2.0}) turned(angle);
   }
-  Shot best;
-  best.total = std::numeric_limits<double>::infinity();
-  for (const Eigen::VectorXd& z0 : starts) {
-    const Shot coarse = shoot(z0, 0.05, 8);
-    if (coarse.residual < 1e-4 * a.maxCoeff() && coarse.total < best.total) best = coarse;
-  }
+  if (!std::isfinite(best.total)) best = fallback;
   auto where = [&]() {
     auto v = [](const Vector3d& x) {
       return "(" + text::shortNumber(x.x()) + ", " + text::shortNumber(x.y()) + ", " + text::shortNumber(x.z()) + ")";
