@@ -48,7 +48,10 @@ nlohmann::json toJson(const Model& model) {
   for (const MuscleSpec& m : model.spec().muscles) {
     json path = json::array();
     for (const PathPointSpec& p : m.path) path.push_back(p.link);
+    json wraps = json::array();
+    for (const PathWrapSpec& w : m.wraps) wraps.push_back(w.wrap);
     muscles.push_back({{"name", m.name},
+                       {"wraps", wraps},
                        {"max_isometric_force", m.maxIsometricForce},
                        {"optimal_fiber_length", m.optimalFiberLength},
                        {"tendon_slack_length", m.tendonSlackLength},
@@ -56,6 +59,13 @@ nlohmann::json toJson(const Model& model) {
                        {"path_links", path}});
   }
   out["muscles"] = muscles;
+  json wraps = json::array();
+  for (const WrapSurfaceSpec& w : model.spec().wraps)
+    wraps.push_back({{"name", w.name},
+                     {"link", w.link},
+                     {"type", wrapShapeName(w.shape)},
+                     {"quadrant", wrapQuadrantName(w.quadrant)}});
+  out["wraps"] = wraps;
   json contacts = json::array();
   for (const ContactSpec& c : model.spec().contacts) {
     contacts.push_back({{"name", c.name},
@@ -96,6 +106,10 @@ void printText(const Model& model, std::ostream& os) {
   os << "total mass " << std::setprecision(6) << model.totalMass() << " kg\n";
   os << model.spec().muscles.size() << " muscles:";
   for (const MuscleSpec& m : model.spec().muscles) os << " " << m.name;
+  if (!model.spec().wraps.empty()) {
+    os << "\n" << model.spec().wraps.size() << " wrap surfaces:";
+    for (const WrapSurfaceSpec& w : model.spec().wraps) os << " " << w.name << "(" << wrapShapeName(w.shape) << ", " << w.link << ")";
+  }
   os << "\n" << model.spec().contacts.size() << " contacts:";
   for (const ContactSpec& c : model.spec().contacts) os << " " << c.name << "(" << c.link << ")";
   os << "\n" << model.spec().motors.size() << " motors:";

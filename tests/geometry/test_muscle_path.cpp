@@ -7,6 +7,7 @@
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/numdiff/central_difference.hpp"
+#include "path_length.hpp"
 #include "random_model_spec.hpp"
 
 using Eigen::VectorXd;
@@ -46,13 +47,7 @@ TEST(MusclePath, MomentArmsAndSpeedMatchCentralDifferences) {
       mb::forwardKinematics(model.tree(), data, q, v);
       geo::PathGeometry g;
       geo::evaluatePath(model, data, path, g, true);
-      auto length = [&](const VectorXd& x) {
-        mb::TreeData d(model.tree());
-        mb::forwardKinematics(model.tree(), d, x);
-        geo::PathGeometry out;
-        geo::evaluatePath(model, d, path, out);
-        return VectorXd::Constant(1, out.length);
-      };
+      const auto length = predgait::testing::pathLengthFunction(model, path);
       const auto check = predgait::numdiff::checkJacobian(length, q, -g.momentArms.transpose());
       EXPECT_LT(check.maxError, 1e-6) << path.name << " " << check.describe();
       EXPECT_NEAR(g.lengtheningSpeed, -g.momentArms.dot(v), 1e-12);
@@ -141,13 +136,7 @@ TEST(MusclePath, MovingAndConditionalPointsMatchCentralDifferences) {
         mb::forwardKinematics(model.tree(), data, q, v);
         geo::PathGeometry g;
         geo::evaluatePath(model, data, path, q, g, &v);
-        auto length = [&](const VectorXd& x) {
-          mb::TreeData d(model.tree());
-          mb::forwardKinematics(model.tree(), d, x);
-          geo::PathGeometry out;
-          geo::evaluatePath(model, d, path, x, out);
-          return VectorXd::Constant(1, out.length);
-        };
+        const auto length = predgait::testing::pathLengthFunction(model, path);
         const auto check = predgait::numdiff::checkJacobian(length, q, -g.momentArms.transpose());
         EXPECT_LT(check.maxError, 1e-6) << path.name << " " << check.describe();
         EXPECT_NEAR(g.lengtheningSpeed, -g.momentArms.dot(v), 1e-12);

@@ -13,6 +13,7 @@
 #include "predgait/model/model.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/numdiff/central_difference.hpp"
+#include "path_length.hpp"
 
 using Eigen::Vector3d;
 using Eigen::VectorXd;
@@ -63,13 +64,7 @@ TEST(WrappedMusclePath, MomentArmsAndSpeedMatchCentralDifferences) {
       geo::evaluatePath(model, data, path, g, true);
       for (const geo::WrapContact& c : g.contacts) ++inEffect[path.name + "/" + path.wraps[c.wrap].name];
       if (g.contacts.size() == 2) ++inEffect[path.name + " chained"];
-      auto length = [&](const VectorXd& x) {
-        mb::TreeData d(model.tree());
-        mb::forwardKinematics(model.tree(), d, x);
-        geo::PathGeometry out;
-        geo::evaluatePath(model, d, path, out);
-        return VectorXd::Constant(1, out.length);
-      };
+      const auto length = predgait::testing::pathLengthFunction(model, path);
       const auto check = predgait::numdiff::checkJacobian(length, q, -g.momentArms.transpose());
       EXPECT_LT(check.maxError, 1e-6) << path.name << " posture " << trial << ": " << check.describe();
       // The lengthening speed is the length's rate along qdot.
