@@ -52,6 +52,7 @@ int runFitMuscles(const Args& given) {
                          {"rmse_length", m.fit.rmseLength},
                          {"rmse_moment_arms", arms},
                          {"max_error_length", m.fit.maxErrorLength},
+                         {"redrawn_postures", m.redrawnPostures},
                          {"message", m.fit.message}});
     }
     out["muscles"] = muscles;
@@ -68,6 +69,7 @@ int runFitMuscles(const Args& given) {
                 << std::setw(14) << std::setprecision(3) << std::fixed << 1e3 * m.fit.rmseLength;
       for (size_t j = 0; j < m.coordinates.size(); ++j)
         std::cout << model.coordinate(m.coordinates[j]).name << " " << 1e3 * m.fit.rmseMomentArm[j] << "  ";
+      if (m.redrawnPostures > 0) std::cout << "  (" << m.redrawnPostures << " postures redrawn: wrap did not converge)";
       std::cout << (m.fit.converged ? "" : "  FAILED: " + m.fit.message) << "\n";
       std::cout.unsetf(std::ios::fixed);
     }

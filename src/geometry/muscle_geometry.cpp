@@ -8,6 +8,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
+#include "predgait/geometry/wrap_surface.hpp"
 #include "predgait/multibody/kinematics.hpp"
 
 namespace fs = std::filesystem;
@@ -58,7 +59,7 @@ std::string hashText(const std::string& text) {
 }
 
 muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath& path, int numSamples,
-                                            unsigned int seed) {
+                                            unsigned int seed, int* redrawn) {
   const int k = static_cast<int>(path.spannedCoordinates.size());
   muscle::MtuGeometrySamples s;
   s.coordinates.resize(numSamples, k);
@@ -75,16 +76,28 @@ muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath
   multibody::TreeData data(model.tree());
   Eigen::VectorXd q = model.defaultCoordinates();
   PathGeometry g;
+  int failures = 0;
   for (int i = 0; i < numSamples; ++i) {
     for (int j = 0; j < k; ++j) {
       q[path.spannedCoordinates[j]] = s.lower[j] + (s.upper[j] - s.lower[j]) * unit(rng);
       s.coordinates(i, j) = q[path.spannedCoordinates[j]];
     }
     multibody::forwardKinematics(model.tree(), data, q);
-    evaluatePath(model, data, path, q, g);
+    try {
+      evaluatePath(model, data, path, q, g);
+    } catch (const WrapNotConverged& e) {
+      // A rare posture where the surface path is not found: its geometry is
+      // unknown, so it cannot be a sample; another is drawn in its place.
+      if (++failures > numSamples / 100 + 1)
+        throw Error("muscle " + path.name + ": the wrapped path did not converge at " + std::to_string(failures) +
+                    " of " + std::to_string(i + failures) + " sampled postures (last: " + e.what() + ")");
+      --i;
+      continue;
+    }
     s.lengths[i] = g.length;
     for (int j = 0; j < k; ++j) s.momentArms(i, j) = g.momentArms[path.spannedCoordinates[j]];
   }
+  if (redrawn) *redrawn = failures;
   return s;
 }
 
@@ -103,7 +116,8 @@ MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySett
     // geometry gets identical polynomials on both sides.
     const std::string canonical = text::endsWith(mg.name, "_l") ? mirroredName(mg.name) : mg.name;
     const unsigned int seed = settings.seed ^ static_cast<unsigned int>(std::stoull(hashText(canonical).substr(8), nullptr, 16));
-    const muscle::MtuGeometrySamples samples = sampleMusclePath(model, paths[m], settings.numSamples, seed);
+    const muscle::MtuGeometrySamples samples =
+        sampleMusclePath(model, paths[m], settings.numSamples, seed, &mg.redrawnPostures);
     mg.fit = muscle::fitMtuPolynomial(samples, settings.fit);
     set.muscles.push_back(std::move(mg));
   }

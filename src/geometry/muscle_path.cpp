@@ -253,7 +253,7 @@ void settleChainedWraps(const multibody::TreeData& data, const MusclePath& path,
     }
     if (moved < 1e-13) return;
   }
-  throw Error("muscle " + path.name + ": the wraps over consecutive surfaces did not settle in 200 rounds");
+  throw WrapNotConverged("muscle " + path.name + ": the wraps over consecutive surfaces did not settle in 200 rounds");
 }
 }  // namespace
 

@@ -412,10 +412,10 @@ SurfaceWrap wrapEllipsoid(const Vector3d& a, const WrapQuadrant& quadrant, const
     };
     return " (semi-axes " + v(a) + ", P " + v(p) + ", S " + v(s) + ")";
   };
-  if (!std::isfinite(best.total)) throw Error("ellipsoid wrap: the geodesic from P to S did not converge" + where());
+  if (!std::isfinite(best.total)) throw WrapNotConverged("ellipsoid wrap: the geodesic from P to S did not converge" + where());
   const Shot fine = shoot(best.z, 0.003, 32);
   if (fine.residual > 1e-9 * a.maxCoeff() || !std::isfinite(fine.total))
-    throw Error("ellipsoid wrap: the geodesic from P to S did not converge (residual " +
+    throw WrapNotConverged("ellipsoid wrap: the geodesic from P to S did not converge (residual " +
                 text::shortNumber(fine.residual) + " m)" + where());
   const Eigen::VectorXd z = fine.z;
   const int steps = fine.steps;

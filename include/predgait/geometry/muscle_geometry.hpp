@@ -26,6 +26,9 @@ struct MuscleGeometry {
   std::string name;
   std::vector<int> coordinates;  ///< model coordinates the polynomial's variables are
   muscle::PolynomialFitResult fit;
+  /// Sampled postures drawn again because the wrapped path did not converge
+  /// there (WrapNotConverged); not cached (0 for a fit read from a cache).
+  int redrawnPostures = 0;
 };
 
 struct MuscleGeometrySet {
@@ -38,9 +41,11 @@ struct MuscleGeometrySet {
 
 /// Random postures of the coordinates a path spans (uniform within their
 /// ranges, the others at their defaults) with the exact length and moment
-/// arms of the path at each.
+/// arms of the path at each. A posture where a wrapped path does not
+/// converge is drawn again (counted in *redrawn); more than 1 % of the draws
+/// failing is an Error naming the MTU and the last failure.
 muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath& path, int numSamples,
-                                            unsigned int seed);
+                                            unsigned int seed, int* redrawn = nullptr);
 
 /// Fits every MTU of the model (no cache).
 MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySettings& settings = {});

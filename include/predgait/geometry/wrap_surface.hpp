@@ -10,9 +10,19 @@
 
 #include <Eigen/Core>
 
+#include "predgait/core/error.hpp"
 #include "predgait/model/model_spec.hpp"
 
 namespace predgait::geometry {
+
+/// A wrapped path whose surface path did not converge (an ellipsoid
+/// geodesic, or wraps over consecutive surfaces that did not settle): the
+/// geometry at that posture is unknown, the model is not wrong. Posture
+/// sampling draws another posture instead (muscle_geometry.hpp).
+class WrapNotConverged : public Error {
+public:
+  using Error::Error;
+};
 
 /// A wrap surface centred on the origin of its frame.
 struct WrapSurface {
@@ -48,7 +58,7 @@ struct SurfaceWrap {
 /// The wrap of P -> S (both in the surface frame) over the surface.
 /// `curve`, if given, receives points along the surface path T1 .. T2
 /// (for plots and tests; it costs nothing when null). Throws
-/// predgait::Error if the ellipsoid geodesic does not converge.
+/// WrapNotConverged if the ellipsoid geodesic does not converge.
 SurfaceWrap wrapSegment(const WrapSurface& surface, const Eigen::Vector3d& p, const Eigen::Vector3d& s,
                         std::vector<Eigen::Vector3d>* curve = nullptr);
 
