@@ -1,14 +1,19 @@
 // End to end on a model nobody here wrote: OpenSim Moco's 2D gait model,
 // read from its .osim file, walks from a cold start (coarse mesh here;
-// examples/opensim_2d_walk runs the published 50 intervals). Skipped where
-// the reference data is absent.
+// examples/opensim_2d_walk runs the published 50 intervals), as published
+// and with knees whose centre follows the knee angle. Skipped where the
+// reference data is absent.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <sstream>
 
 #include "predgait/gait/gait_study.hpp"
+#include "coupled_knees.hpp"
+#include "predgait/model/model.hpp"
 #include "predgait/model/model_locator.hpp"
+#include "predgait/model/model_writer.hpp"
+#include "predgait/opensim/osim_importer.hpp"
 
 TEST(Osim2dGait, WalksFromAColdStart) {
   const std::string reference = predgait::referenceDataDir();
@@ -26,4 +31,34 @@ TEST(Osim2dGait, WalksFromAColdStart) {
   EXPECT_GT(s.metrics.dutyFactor, 0.2);
   EXPECT_LT(s.metrics.dutyFactor, 0.95);
   EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
+}
+
+TEST(Osim2dGait, WalksWithKneeCentresThatFollowTheKneeAngle) {
+  // The same model with its pin knees replaced by gait2392-style knees whose
+  // centre slides with the knee angle (coupled axes through SimmSplines):
+  // the whole pipeline (import, coupled tree, MTU fits through the moving
+  // knee, exact NLP derivatives) converges to a walk.
+  const std::string reference = predgait::referenceDataDir();
+  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
+  predgait::ModelSpec spec =
+      predgait::testing::withCoupledKnees(predgait::importOsimFile(reference + "/opensim-2d-gait/2D_gait.osim"));
+  const auto out = std::filesystem::temp_directory_path() / ("predgait_osim2d_knees_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(out);
+  const std::string modelFile = (out / "2D_gait_sliding_knees.urdf").string();
+  predgait::writeModelFile(spec, modelFile);
+  predgait::gait::GaitStudy study;
+  study.modelFile = modelFile;
+  study.problem.targetSpeed = 1.2;
+  study.meshIntervals = 10;
+  study.progressInterval = 0;
+  std::ostringstream log;
+  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, (out / "result").string(), log);
+  ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
+  const predgait::Model model = predgait::Model::fromFile(modelFile);
+  EXPECT_TRUE(model.tree().hasCoupledNodes());
+  EXPECT_EQ(model.tree().size(), model.numCoordinates() + 4);
+  EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
+  EXPECT_GT(s.metrics.dutyFactor, 0.2);
+  EXPECT_LT(s.metrics.dutyFactor, 0.95);
+  std::filesystem::remove_all(out);
 }
