@@ -1,6 +1,8 @@
 #include "predgait/geometry/wrap_surface.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <string>
 #include <cmath>
 #include <limits>
 
@@ -255,8 +257,55 @@ SurfaceWrap wrapCylinder(double R, double length, const WrapQuadrant& quadrant, 
   return out;
 }
 
+namespace {
+SurfaceWrap shootEllipsoidWrap(const Vector3d& a, const WrapQuadrant& quadrant, const Vector3d& p, const Vector3d& s,
+                               std::vector<Vector3d>* curve);
+}
+
 SurfaceWrap wrapEllipsoid(const Vector3d& a, const WrapQuadrant& quadrant, const Vector3d& p, const Vector3d& s,
                           std::vector<Vector3d>* curve) {
+  // The shooting starts on one end's horizon and keeps the first qualifying
+  // geodesic it finds, and an ellipsoid may have several from P to S: shot
+  // from P and from S it can settle on different ones (a few % of forced
+  // wraps). Both are shot, and the shorter one on the allowed side is the
+  // wrap, so that the length does not depend on the path's direction, and
+  // one shooting failing (an end almost on the surface) leaves the other.
+  std::vector<Vector3d> fromP, fromS;
+  std::optional<SurfaceWrap> forward, backward;
+  std::string failure;
+  try {
+    forward = shootEllipsoidWrap(a, quadrant, p, s, &fromP);
+  } catch (const WrapNotConverged& e) {
+    failure = e.what();
+  }
+  if (forward && !forward->wrapped()) return *forward;  // the decision to wrap is the scaled sphere's: symmetric
+  try {
+    backward = shootEllipsoidWrap(a, quadrant, s, p, &fromS);
+    std::swap(backward->tangent1, backward->tangent2);
+    std::reverse(fromS.begin(), fromS.end());
+  } catch (const WrapNotConverged& e) {
+    if (!forward) throw WrapNotConverged(failure + "; from S: " + e.what());
+  }
+  if (backward && !backward->wrapped()) backward.reset();
+  // On the allowed side: unconstrained, or some point of the surface path
+  // (tangent points included) on the quadrant's side.
+  auto allowed = [&](const std::vector<Vector3d>& path) {
+    if (!quadrant.constrained()) return true;
+    return std::any_of(path.begin(), path.end(), [&](const Vector3d& x) { return onConstrainedSide(quadrant, x); });
+  };
+  bool takeBackward = !forward;
+  if (forward && backward) {
+    const bool f = allowed(fromP), b = allowed(fromS);
+    const double lf = forward->totalLength(p, s), lb = backward->totalLength(p, s);
+    takeBackward = (b && !f) || (b == f && lb < lf);
+  }
+  if (curve) *curve = takeBackward ? fromS : fromP;
+  return takeBackward ? *backward : *forward;
+}
+
+namespace {
+SurfaceWrap shootEllipsoidWrap(const Vector3d& a, const WrapQuadrant& quadrant, const Vector3d& p, const Vector3d& s,
+                               std::vector<Vector3d>* curve) {
   // Scaled by its semi-axes the ellipsoid is the unit sphere: crossing,
   // "inside" and the quadrant's sides are the same there, and the sphere's
   // great-circle wrap is the starting guess for the geodesic.
@@ -428,5 +477,7 @@ SurfaceWrap wrapEllipsoid(const Vector3d& a, const WrapQuadrant& quadrant, const
   out.arcLength = z[1];
   return out;
 }
+
+}  // namespace
 
 }  // namespace predgait::geometry

@@ -339,3 +339,44 @@ TEST(WrapEllipsoid, QuadrantAndNoWrapCases) {
   EXPECT_EQ(geo::wrapEllipsoid(axes, kAll, Vector3d(-0.05, 0.0, 0), Vector3d(0.15, 0.0, 0)).status,
             geo::WrapStatus::EndpointInside);
 }
+
+TEST(WrapEllipsoid, TheWrapDoesNotDependOnThePathsDirection) {
+  // An ellipsoid can have several geodesics from P to S on the allowed
+  // side; shooting from one end alone settled on different ones from P and
+  // from S for a few % of forced wraps. P -> S and S -> P must give one path.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  const Vector3d axes(0.05, 0.02, 0.03);
+  int wraps = 0;
+  for (const char* side : {"+x", "all"}) {
+    for (int i = 0; i < 3000 && wraps < 400; ++i) {
+      const Vector3d p(u(rng), u(rng), u(rng)), s(u(rng), u(rng), u(rng));
+      const geo::SurfaceWrap there = geo::wrapEllipsoid(axes, quadrant(side), p, s);
+      if (!there.wrapped()) continue;
+      ++wraps;
+      const geo::SurfaceWrap back = geo::wrapEllipsoid(axes, quadrant(side), s, p);
+      ASSERT_TRUE(back.wrapped()) << side << " " << i;
+      EXPECT_NEAR(there.totalLength(p, s), back.totalLength(s, p), 1e-10) << side << " " << i;
+      EXPECT_LT((there.tangent1 - back.tangent2).norm(), 1e-9) << side << " " << i;
+      expectTangent(axes, p, s, there);
+    }
+  }
+  EXPECT_GE(wraps, 300);
+}
+
+TEST(WrapEllipsoid, AnEndAlmostOnTheSurfaceStillConverges) {
+  // Found by a random scan: S 0.4 % outside the surface on the far side of
+  // a +x quadrant; the shooting from P's horizon does not converge, from
+  // S's it does.
+  const Vector3d axes(0.030, 0.022, 0.040);
+  const Vector3d p(0.069303802421239499, -0.094379300642091851, 0.097359991073349195);
+  const Vector3d s(-0.028949012775698137, 0.00060830043389967789, 0.010852806953726946);
+  std::vector<Vector3d> curve;
+  const geo::SurfaceWrap w = geo::wrapEllipsoid(axes, quadrant("+x"), p, s, &curve);
+  ASSERT_TRUE(w.wrapped());
+  expectTangent(axes, p, s, w);
+  // The sampled surface path's chords run a little short of its arc.
+  EXPECT_LE(polylineLength(p, curve, s), w.totalLength(p, s));
+  EXPECT_NEAR(polylineLength(p, curve, s), w.totalLength(p, s), 1e-4 * w.totalLength(p, s));
+  EXPECT_TRUE(std::any_of(curve.begin(), curve.end(), [](const Vector3d& x) { return x.x() > 0.0; }));
+}
