@@ -194,13 +194,18 @@ const SimTK::MobilizedBody& SimbodyModel::linkBody(int b) const {
   return matter_.getMobilizedBody(linkBodies_.at(b));
 }
 
+FunctionValue SimbodyModel::nodeDisplacement(int k, const Eigen::VectorXd& q) const {
+  const multibody::TreeNode& node = tree_->node(k);
+  const double x = q[tree_->nodeCoordinate(k)];
+  return node.coupling ? node.coupling->evaluate(x) : FunctionValue{x, 1.0, 0.0, 0.0};
+}
+
 SimTK::State SimbodyModel::makeState(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
   SimTK::State state = system_.getDefaultState();
   for (int k = 0; k < tree_->size(); ++k) {
-    const multibody::TreeNode& node = tree_->node(k);
     const int c = tree_->nodeCoordinate(k);
     // A coupled axis starts on its constraint: s = f(q), sdot = f'(q) qdot.
-    const FunctionValue f = node.coupling ? node.coupling->evaluate(q[c]) : FunctionValue{q[c], 1.0, 0.0, 0.0};
+    const FunctionValue f = nodeDisplacement(k, q);
     nodeBody(k).setOneQ(state, 0, f.value);
     nodeBody(k).setOneU(state, 0, f.first * qdot[c]);
   }
@@ -231,10 +236,11 @@ Eigen::VectorXd SimbodyModel::inverseDynamics(const Eigen::VectorXd& q, const Ei
                                               const multibody::ExternalLoads& loads) const {
   const SimTK::State state = makeState(q, qdot);
   SimTK::Vector udot(state.getNU(), 0.0);
+  std::vector<double> slope(tree_->size());
   for (int k = 0; k < tree_->size(); ++k) {
-    const multibody::TreeNode& node = tree_->node(k);
     const int c = tree_->nodeCoordinate(k);
-    const FunctionValue f = node.coupling ? node.coupling->evaluate(q[c]) : FunctionValue{q[c], 1.0, 0.0, 0.0};
+    const FunctionValue f = nodeDisplacement(k, q);
+    slope[k] = f.first;
     nodeBody(k).updOneFromUPartition(state, 0, udot) = f.first * qddot[c] + f.second * qdot[c] * qdot[c];
   }
   const SimTK::Vector mobilityForces(state.getNU(), 0.0);
@@ -244,12 +250,8 @@ Eigen::VectorXd SimbodyModel::inverseDynamics(const Eigen::VectorXd& q, const Ei
   matter_.calcResidualForceIgnoringConstraints(state, mobilityForces, bodyForces, udot, residual);
   // Virtual work: a coupled mobility's force acts on its coordinate through f'.
   Eigen::VectorXd out = Eigen::VectorXd::Zero(numCoordinates_);
-  for (int k = 0; k < tree_->size(); ++k) {
-    const multibody::TreeNode& node = tree_->node(k);
-    const int c = tree_->nodeCoordinate(k);
-    const double slope = node.coupling ? node.coupling->evaluate(q[c]).first : 1.0;
-    out[c] += slope * nodeBody(k).getOneFromUPartition(state, 0, residual);
-  }
+  for (int k = 0; k < tree_->size(); ++k)
+    out[tree_->nodeCoordinate(k)] += slope[k] * nodeBody(k).getOneFromUPartition(state, 0, residual);
   return out;
 }
 

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <Simbody.h>
 
+#include "predgait/model/coordinate_function.hpp"
 #include "predgait/multibody/inverse_dynamics.hpp"
 
 namespace predgait {
@@ -60,6 +61,9 @@ public:
                                   const multibody::ExternalLoads& loads = {}) const;
 
 private:
+  /// Node k's displacement s = f(q) and its derivatives (s = q_c for a
+  /// directly driven node).
+  FunctionValue nodeDisplacement(int k, const Eigen::VectorXd& q) const;
   SimTK::Vector_<SimTK::SpatialVec> appliedBodyForces(const SimTK::State& state,
                                                       const multibody::ExternalLoads& loads) const;
 
