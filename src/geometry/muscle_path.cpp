@@ -44,8 +44,8 @@ PointAtQ pointAt(const Model& model, const PathPoint& p, const Eigen::VectorXd& 
     const double x = std::clamp(q[k], c.lower, c.upper);
     const FunctionValue f = p.function[i]->evaluate(x);
     const bool inside = q[k] >= c.lower && q[k] <= c.upper;
-    out.station.point += p.linkInNode.col(i) * f.value;
-    out.rate[i] = p.linkInNode.col(i) * (inside ? f.first : 0.0);
+    out.station.point += p.movingDirection[i] * f.value;
+    out.rate[i] = p.movingDirection[i] * (inside ? f.first : 0.0);
   }
   return out;
 }
@@ -76,7 +76,7 @@ MusclePath musclePath(const Model& model, int muscle) {
     const int body = model.findBody(p.link);
     if (body < 0) throw Error("model " + model.name() + ": no link named \"" + p.link + "\"");
     point.station = model.station(body, p.location);
-    point.linkInNode = model.body(body).inNode.rotation;
+    for (int i = 0; i < 3; ++i) point.movingDirection[i] = model.body(body).inNode.rotation * p.movingDirection(i);
     for (int i = 0; i < 3; ++i) {
       if (!p.moving[i]) continue;
       point.movingCoordinate[i] = coordinateIndex(model, spec, p.moving[i]->coordinate);

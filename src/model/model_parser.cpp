@@ -953,7 +953,7 @@ private:
       point.condition = condition;
     }
     for (const XMLElement* l : children(p, "predgait:location")) {
-      allowAttributes(l, {"axis", "coordinate"});
+      allowAttributes(l, {"axis", "coordinate", "direction"});
       std::string axis(trim(requiredAttribute(l, "axis")));
       if (axis != "x" && axis != "y" && axis != "z") fail(l, tagOf(l) + "axis=" + inQuotes(axis) + " must be x, y or z");
       const int i = axis[0] - 'x';
@@ -961,6 +961,11 @@ private:
       MovingComponent component;
       component.coordinate = definedCoordinate(l, requiredName(l, "coordinate"));
       component.function = onlyFunction(l);
+      if (l->Attribute("direction")) {
+        const Eigen::Vector3d d = requiredVector(l, "direction");
+        if (!(d.norm() > 1e-12)) fail(l, tagOf(l) + "direction=" + inQuotes(l->Attribute("direction")) + " has zero length");
+        component.direction = d.normalized();
+      }
       point.moving[i] = component;
     }
     return point;

@@ -235,6 +235,7 @@ private:
         out_.OpenElement("predgait:location");
         attr("axis", std::string(1, static_cast<char>('x' + i)));
         attr("coordinate", p.moving[i]->coordinate);
+        if (p.moving[i]->direction) attr("direction", vec(*p.moving[i]->direction));
         writeFunction(p.moving[i]->function);
         out_.CloseElement();
       }

@@ -1230,27 +1230,40 @@ private:
         else inFrame[i] = MovingComponent{coordinate, fn};
       }
       point.location = apply(X, constant);
-      // Component i of R m is a single signed component of m only when R is
-      // a signed permutation.
-      for (int i = 0; i < 3; ++i) {
-        int source = -1;
-        double sign = 0.0;
+      if (!movingAlongLinkAxes(X.rotation, inFrame, point.moving)) {
+        // The body frame is turned against the link frame (a CustomJoint's
+        // constant rotation): component k moves along R e_k.
         for (int k = 0; k < 3; ++k) {
-          const double r = X.rotation(i, k);
-          if (!inFrame[k]) continue;
-          if (std::abs(r) < 1e-12) continue;
-          if (std::abs(std::abs(r) - 1.0) > 1e-12 || source >= 0)
-            unsupported(p, "a MovingPathPoint in a frame rotated against its body's link frame (other than by "
-                           "quarter turns)");
-          source = k;
-          sign = r > 0 ? 1.0 : -1.0;
+          point.moving[k] = inFrame[k];
+          if (inFrame[k]) point.moving[k]->direction = X.rotation.col(k).normalized();
         }
-        if (source < 0) continue;
-        const MovingComponent& c = *inFrame[source];
-        point.moving[i] = MovingComponent{c.coordinate, sign > 0 ? c.function : CoordinateFunction::multiplier(-1.0, c.function)};
       }
     }
     return point;
+  }
+
+  // Component i of R m is a single signed component of m only when R is a
+  // signed permutation (in every row a moving component meets): then the
+  // moving components map onto the link axes (false otherwise).
+  static bool movingAlongLinkAxes(const Eigen::Matrix3d& R, const std::array<std::optional<MovingComponent>, 3>& inFrame,
+                                  std::array<std::optional<MovingComponent>, 3>& moving) {
+    std::array<std::optional<MovingComponent>, 3> out;
+    for (int i = 0; i < 3; ++i) {
+      int source = -1;
+      double sign = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const double r = R(i, k);
+        if (!inFrame[k] || std::abs(r) < 1e-12) continue;
+        if (std::abs(std::abs(r) - 1.0) > 1e-12 || source >= 0) return false;
+        source = k;
+        sign = r > 0 ? 1.0 : -1.0;
+      }
+      if (source < 0) continue;
+      const MovingComponent& c = *inFrame[source];
+      out[i] = MovingComponent{c.coordinate, sign > 0 ? c.function : CoordinateFunction::multiplier(-1.0, c.function), {}};
+    }
+    moving = out;
+    return true;
   }
 
   double clampToRange(const std::string& coordinate, double q) const {

@@ -113,6 +113,18 @@ const char* kMovingModel = R"(<?xml version="1.0"?>
 </robot>
 )";
 
+TEST(ModelWriter, MovingDirectionsRoundTrip) {
+  std::string text = kMovingModel;
+  const std::string axis = "<predgait:location axis=\"y\"";
+  text.replace(text.find(axis), axis.size(), axis + " direction=\"0.1 1 0\"");
+  const predgait::ModelSpec spec = predgait::parseModelString(text, "knee.urdf");
+  const predgait::PathPointSpec& p = spec.muscles.at(0).path.at(2);
+  ASSERT_TRUE(p.moving[1] && p.moving[1]->direction);
+  EXPECT_LT((p.movingDirection(1) - Eigen::Vector3d(0.1, 1, 0).normalized()).norm(), 1e-15);
+  EXPECT_EQ(p.movingDirection(0), Eigen::Vector3d::UnitX());
+  expectRoundTrip(spec);
+}
+
 TEST(ModelWriter, ConditionalAndMovingPointsRoundTrip) {
   const predgait::ModelSpec spec = predgait::parseModelString(kMovingModel, "knee.urdf");
   const predgait::MuscleSpec& m = spec.muscles.at(0);
@@ -161,6 +173,8 @@ TEST(ModelWriter, BadPathPointElementsNameElementAndLine) {
       {"<predgait:linear slope=\"0.01\" intercept=\"0.002\"/>", "", "predgait:muscle name=\"vasti\"", "needs a function element"},
       {"<predgait:polynomial coefficients", "<predgait:poly coefficients", "predgait:muscle name=\"vasti\"",
        "unknown predgait element <predgait:poly>"},
+      {"<predgait:location axis=\"y\"", "<predgait:location axis=\"y\" direction=\"0 0 0\"",
+       "predgait:muscle name=\"vasti\"", "direction=\"0 0 0\" has zero length"},
   };
   for (const BadPoint& c : cases) {
     std::string text = kMovingModel;

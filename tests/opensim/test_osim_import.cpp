@@ -20,7 +20,10 @@
 #include "predgait/core/error.hpp"
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/model/coordinate_function.hpp"
+#include "model_spec_compare.hpp"
 #include "predgait/model/model.hpp"
+#include "predgait/model/model_parser.hpp"
+#include "predgait/model/model_writer.hpp"
 #include "predgait/model/simbody_model.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
@@ -335,7 +338,7 @@ TEST(OsimImport, HuntCrossleyMappingReproducesSimbodysForce) {
 TEST(OsimImport, CustomJointAxesThatFollowACoordinateThroughFunctions) {
   // tests/data/good_osim/coupled_knee.osim: the knee's translations follow
   // the knee angle through a SimmSpline and a scaled SimmSpline, rotation1
-  // through a polynomial; rotation3 is -q. OpenSim's definition
+  // through a polynomial; rotation3 is -q + 0.1. OpenSim's definition
   // (Simbody's FunctionBased mobilizer: translations in the parent frame,
   // then the rotations body-fixed), written out here with the file's numbers.
   const predgait::Model model = predgait::Model::fromFile(dataPath("good_osim/coupled_knee.osim"));
@@ -344,6 +347,14 @@ TEST(OsimImport, CustomJointAxesThatFollowACoordinateThroughFunctions) {
   const int hip = model.findCoordinate("hip_flexion"), knee = model.findCoordinate("knee_angle");
   ASSERT_GE(hip, 0);
   ASSERT_GE(knee, 0);
+  // The moving point's x component moves along the body's x axis, turned
+  // by the joint's constant 0.1 rad against the link frame.
+  const predgait::PathPointSpec& moving = model.spec().muscles.at(0).path.at(1);
+  ASSERT_TRUE(moving.moving[0] && moving.moving[0]->direction);
+  EXPECT_LT((*moving.moving[0]->direction - Vector3d(std::cos(0.1), std::sin(0.1), 0)).norm(), 1e-12);
+  // ... and a converted file says so.
+  predgait::testing::expectSameModel(model.spec(),
+                                     predgait::parseModelString(predgait::writeModelString(model.spec()), "k.urdf"));
   const auto tx = predgait::CoordinateFunction::simmSpline({-2, -1, -0.5, 0, 0.1}, {-0.003, 0.004, 0.002, -0.003, -0.005});
   const auto ty = predgait::CoordinateFunction::multiplier(
       0.9, predgait::CoordinateFunction::simmSpline({-2, -1, 0, 0.1}, {0.01, 0.02, 0, -0.002}));
@@ -354,15 +365,22 @@ TEST(OsimImport, CustomJointAxesThatFollowACoordinateThroughFunctions) {
     q[knee] = -2.0 + 0.1 * posture;
     const double a = q[knee];
     const RigidTransform knee =
-        X(rot(Vector3d::UnitX(), 0.05 * a * a) * rot(Vector3d::UnitZ(), -a), Vector3d(tx.value(a), ty.value(a), 0));
+        X(rot(Vector3d::UnitX(), 0.05 * a * a) * rot(Vector3d::UnitZ(), -a + 0.1), Vector3d(tx.value(a), ty.value(a), 0));
     const RigidTransform shank = X(rot(Vector3d::UnitZ(), q[hip]), Vector3d::Zero()) *
                                  X(Matrix3d::Identity(), Vector3d(0, -0.4, 0)) * knee;
     predgait::multibody::forwardKinematics(model.tree(), data, q);
     const predgait::multibody::Station origin = model.station("shank", Vector3d::Zero());
-    const predgait::multibody::Station tip = model.station("shank", Vector3d(0.02, -0.4, 0.01));
+    const predgait::multibody::Station com = model.station("shank", model.spec().findLink("shank")->centerOfMass);
     EXPECT_LT((predgait::multibody::stationPosition(data, origin) - shank.translation).norm(), 1e-12) << a;
-    EXPECT_LT((predgait::multibody::stationPosition(data, tip) - shank * Vector3d(0.02, -0.4, 0.01)).norm(), 1e-12)
-        << a;
+    EXPECT_LT((predgait::multibody::stationPosition(data, com) - shank * Vector3d(0, -0.2, 0)).norm(), 1e-12) << a;
+    // The muscle: thigh point to the moving point (x_location a spline of the
+    // knee angle, y_location 0.02) in the shank's turned body frame.
+    const RigidTransform thigh = X(rot(Vector3d::UnitZ(), q[hip]), Vector3d::Zero());
+    const auto x = predgait::CoordinateFunction::simmSpline({-2, -1, 0, 0.1}, {0.01, 0.03, 0.05, 0.06});
+    const double expected = (shank * Vector3d(x.value(a), 0.02, 0) - thigh * Vector3d(0.03, -0.2, 0.03)).norm();
+    predgait::geometry::PathGeometry g;
+    predgait::geometry::evaluatePath(model, data, predgait::geometry::musclePath(model, 0), q, g);
+    EXPECT_NEAR(g.length, expected, 1e-12) << a;
     // Simbody's skeleton (coupled mobilities on their constraints) agrees.
     const SimTK::State state = model.simbody().makeState(q, Eigen::VectorXd::Zero(2));
     const SimTK::Vec3 p = model.simbody().linkBody(model.findBody("shank")).getBodyOriginLocation(state);

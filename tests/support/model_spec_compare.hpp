@@ -104,6 +104,7 @@ inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
         if (!p.moving[c]) continue;
         EXPECT_EQ(p.moving[c]->coordinate, q.moving[c]->coordinate);
         EXPECT_TRUE(p.moving[c]->function == q.moving[c]->function) << x.name << " point " << k << " axis " << c;
+        EXPECT_LT((p.movingDirection(c) - q.movingDirection(c)).norm(), kRound) << x.name << " point " << k;
       }
     }
   }

@@ -27,8 +27,8 @@ namespace predgait::geometry {
 /// One point of a path, resolved to the kinematic tree.
 struct PathPoint {
   multibody::Station station;  ///< the fixed part of the location, in the node frame
-  Eigen::Matrix3d linkInNode = Eigen::Matrix3d::Identity();  ///< link axes in the node frame (moving parts)
-  std::array<int, 3> movingCoordinate{{-1, -1, -1}};       ///< per link-frame component; -1: fixed
+  std::array<Eigen::Vector3d, 3> movingDirection;  ///< per moving component, unit, in the node frame
+  std::array<int, 3> movingCoordinate{{-1, -1, -1}};       ///< per moving component; -1: fixed
   std::array<std::optional<CoordinateFunction>, 3> function;
   int conditionCoordinate = -1;  ///< -1: always in the path
   double conditionLower = 0.0;

@@ -100,11 +100,16 @@ struct PathPointCondition {
 };
 
 /// A location component that moves with a coordinate (OpenSim's
-/// MovingPathPoint): it adds function(q) to the point's fixed location. The
-/// coordinate is clamped to its range before the function is evaluated.
+/// MovingPathPoint): it adds function(q) along its direction to the point's
+/// fixed location. The coordinate is clamped to its range before the
+/// function is evaluated.
 struct MovingComponent {
   std::string coordinate;
   CoordinateFunction function;
+  /// Unit, in the link frame; unset: the link axis of its slot (x, y, z).
+  /// Set where the source model's frame is turned against the link frame
+  /// (an OpenSim body frame behind a CustomJoint's constant rotation).
+  std::optional<Eigen::Vector3d> direction;
 };
 
 /// A point of a muscle path in a link: fixed, conditional (in the path only
@@ -115,8 +120,12 @@ struct PathPointSpec {
   Eigen::Vector3d location = Eigen::Vector3d::Zero();  ///< in the link frame
   SourceLocation where;
   std::optional<PathPointCondition> condition;
-  std::array<std::optional<MovingComponent>, 3> moving;  ///< x, y, z components
+  std::array<std::optional<MovingComponent>, 3> moving;  ///< x, y, z components (of the source frame)
   bool isMoving() const { return moving[0] || moving[1] || moving[2]; }
+  /// The link-frame direction component i moves along.
+  Eigen::Vector3d movingDirection(int i) const {
+    return moving[i] && moving[i]->direction ? *moving[i]->direction : Eigen::Vector3d::Unit(i);
+  }
 };
 
 /// The side of a wrap surface a path must pass (OpenSim's `quadrant`):
