@@ -55,6 +55,9 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
       throw Error("gait problem: coordinate \"" + name + "\" has lower bound " + std::to_string(b.lower) +
                   " above its upper bound " + std::to_string(b.upper));
   }
+  if (const std::string asymmetric = model.coupledAxesMirrorProblem(); !asymmetric.empty())
+    throw Error("gait problem: the half cycle mirrors one side onto the other, but in model " + model.name() + " " +
+                asymmetric);
   bodyWeight_ = model.totalMass() * model.spec().gravity.norm();
   {
     const double g = model.spec().gravity.norm(), h = hipHeight();

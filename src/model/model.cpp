@@ -228,6 +228,44 @@ void Model::buildMirrorMap() {
   }
 }
 
+std::string Model::coupledAxesMirrorProblem() const {
+  if (!tree_->hasCoupledNodes()) return "";
+  multibody::TreeData data(*tree_);
+  multibody::forwardKinematics(*tree_, data, defaultCoordinates());
+  const Eigen::Vector3d reflect(1.0, 1.0, -1.0);
+  auto groundAxis = [&](int k) -> Eigen::Vector3d { return data.rotation[k] * tree_->node(k).axis; };
+  for (int c = 0; c < numCoordinates(); ++c) {
+    const Coordinate& right = coordinates_[c];
+    const Coordinate& left = coordinates_[right.mirror];
+    const std::vector<int>& a = tree_->coordinateNodes(c);
+    const std::vector<int>& b = tree_->coordinateNodes(right.mirror);
+    const std::string pair = "coordinate \"" + right.name + "\" and its mirror \"" + left.name + "\"";
+    if (a.size() != b.size())
+      return pair + " drive " + std::to_string(a.size() - 1) + " and " + std::to_string(b.size() - 1) + " coupled axes";
+    for (size_t i = 1; i < a.size(); ++i) {
+      const multibody::TreeNode& na = tree_->node(a[i]);
+      const multibody::TreeNode& nb = tree_->node(b[i]);
+      const std::string which = pair + ", coupled axis " + std::to_string(i) + ": ";
+      if (na.kind != nb.kind) return which + "a rotation against a translation";
+      // As for the coordinates' own axes (buildMirrorMap): reflect z; a
+      // rotation's axis is an axial vector.
+      Eigen::Vector3d mirrored = reflect.cwiseProduct(groundAxis(a[i]));
+      if (na.kind == multibody::NodeKind::Revolute) mirrored = -mirrored;
+      const double d = mirrored.dot(groundAxis(b[i]));
+      if (std::abs(std::abs(d) - 1.0) > 1e-6) return which + "the axes are not mirror images at the default posture";
+      const double sign = d > 0.0 ? 1.0 : -1.0;
+      for (int k = 0; k <= 10; ++k) {
+        const double q = right.lower + (right.upper - right.lower) * k / 10.0;
+        const double fa = na.coupling->value(q), fb = nb.coupling->value(right.mirrorSign * q);
+        if (std::abs(fb - sign * fa) > 1e-9 * (1.0 + std::abs(fa)))
+          return which + "the functions differ at " + right.name + " = " + text::shortNumber(q) + " (" +
+                 text::shortNumber(fa) + " against " + text::shortNumber(sign * fb) + " mirrored)";
+      }
+    }
+  }
+  return "";
+}
+
 int Model::findCoordinate(const std::string& name) const {
   for (int i = 0; i < numCoordinates(); ++i)
     if (coordinates_[i].name == name) return i;

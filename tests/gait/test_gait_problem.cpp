@@ -148,6 +148,26 @@ TEST(GaitProblem, BadSettingsAreClearErrorsBeforeSolving) {
   expectError(s, "not a translation");
 }
 
+TEST(GaitProblem, CoupledAxesThatDoNotMirrorAreAClearError) {
+  // The half cycle maps the right side onto the left: a left knee whose
+  // centre follows a different spline than the right one's cannot be.
+  EXPECT_EQ(coupledBiped().model.coupledAxesMirrorProblem(), "");
+  predgait::ModelSpec spec =
+      predgait::testing::withCoupledKnees(predgait::parseModelFile(predgait::findModelFile("biped3d/biped3d.urdf")));
+  for (predgait::JointSpec& j : spec.joints)
+    if (j.name == "knee_angle_l") j.axes[0].function = predgait::CoordinateFunction::multiplier(1.1, *j.axes[0].function);
+  const predgait::Model model(spec);
+  const std::string problem = model.coupledAxesMirrorProblem();
+  EXPECT_NE(problem.find("\"knee_angle_r\" and its mirror \"knee_angle_l\", coupled axis 1"), std::string::npos)
+      << problem;
+  try {
+    const gait::GaitProblem gaitProblem(model, coupledBiped().geometry, gait::GaitProblemSettings());
+    ADD_FAILURE() << "an asymmetric model was accepted for a symmetric half cycle";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mirrors one side onto the other"), std::string::npos) << e.what();
+  }
+}
+
 namespace {
 fs::path scratch() {
   const fs::path d = fs::temp_directory_path() / ("predgait_gait_" + std::to_string(::getpid()));

@@ -83,6 +83,12 @@ public:
   Eigen::VectorXd lowerBounds() const;
   Eigen::VectorXd upperBounds() const;
 
+  /// Why the coupled axes are not left-right mirror images (empty if they
+  /// are, or if there are none): each coordinate's coupled axes must mirror
+  /// its partner's, f_partner(sign q) = ±f(q) along mirrored axes, for a
+  /// problem that mirrors one side onto the other (a half-cycle gait).
+  std::string coupledAxesMirrorProblem() const;
+
   /// The Simbody system of this skeleton (built with the model).
   const SimbodyModel& simbody() const { return *simbody_; }
 

@@ -64,6 +64,9 @@ public:
   bool hasCoupledNodes() const { return coupled_; }
   /// The node coordinate c drives directly.
   int coordinateNode(int c) const { return coordinateNode_[c]; }
+  /// The nodes coordinate c drives: its direct node first, then its coupled
+  /// nodes in tree order.
+  const std::vector<int>& coordinateNodes(int c) const { return nodesOfCoordinate_[c]; }
   /// The coordinate that drives node i (directly or through its coupling).
   int nodeCoordinate(int i) const { return nodes_[i].coordinate; }
   /// True if moving coordinate c moves node n (c drives n or an ancestor).
