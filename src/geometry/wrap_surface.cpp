@@ -287,6 +287,9 @@ SurfaceWrap wrapEllipsoid(const Vector3d& a, const WrapQuadrant& quadrant, const
     if (!forward) throw WrapNotConverged(failure + "; from S: " + e.what());
   }
   if (backward && !backward->wrapped()) backward.reset();
+  // The decision to wrap is symmetric, so this cannot happen; never read an
+  // empty result if it did.
+  if (!forward && !backward) throw WrapNotConverged(failure + "; from S the segment did not wrap");
   // On the allowed side: unconstrained, or some point of the surface path
   // (tangent points included) on the quadrant's side.
   auto allowed = [&](const std::vector<Vector3d>& path) {
