@@ -47,6 +47,14 @@ RigidTransform compose(const RigidTransform& a, const RigidTransform& b) {
   return out;
 }
 
+// The mirror of an axis given in ground: the reflection z -> -z (x forward,
+// y up, z right). A translation along u mirrors to one along M u; a rotation
+// about u (an axial vector) to one about -M u.
+Eigen::Vector3d mirroredAxis(const Eigen::Vector3d& inGround, bool rotation) {
+  const Eigen::Vector3d m = Eigen::Vector3d(1.0, 1.0, -1.0).cwiseProduct(inGround);
+  return rotation ? Eigen::Vector3d(-m) : m;
+}
+
 std::string formatVector(const Eigen::Vector3d& v) {
   std::ostringstream ss;
   ss.precision(4);
@@ -168,13 +176,10 @@ void Model::buildTree() {
 
 void Model::buildMirrorMap() {
   const ModelSpec& s = *spec_;
-  // Axis directions in ground at the default posture decide the signs: the
-  // mirror is the reflection z -> -z (x forward, y up, z right). A
-  // translation along u mirrors to one along M u; a rotation about u (an
-  // axial vector) to one about -M u.
+  // Axis directions in ground at the default posture decide the signs
+  // (mirroredAxis).
   multibody::TreeData data(*tree_);
   multibody::forwardKinematics(*tree_, data, defaultCoordinates());
-  const Eigen::Vector3d reflect(1.0, 1.0, -1.0);
   auto groundAxis = [&](int coordinate) -> Eigen::Vector3d {
     const int i = tree_->coordinateNode(coordinate);
     return data.rotation[i] * tree_->node(i).axis;
@@ -197,8 +202,7 @@ void Model::buildMirrorMap() {
       c.mirrorSign = *cs->mirrorSign;
       continue;
     }
-    Eigen::Vector3d mirrored = reflect.cwiseProduct(groundAxis(i));
-    if (c.kind == AxisKind::Rotation) mirrored = -mirrored;
+    const Eigen::Vector3d mirrored = mirroredAxis(groundAxis(i), c.kind == AxisKind::Rotation);
     const double d = mirrored.dot(groundAxis(partner));
     if (std::abs(d - 1.0) < 1e-6) {
       c.mirrorSign = 1;
@@ -232,7 +236,6 @@ std::string Model::coupledAxesMirrorProblem() const {
   if (!tree_->hasCoupledNodes()) return "";
   multibody::TreeData data(*tree_);
   multibody::forwardKinematics(*tree_, data, defaultCoordinates());
-  const Eigen::Vector3d reflect(1.0, 1.0, -1.0);
   auto groundAxis = [&](int k) -> Eigen::Vector3d { return data.rotation[k] * tree_->node(k).axis; };
   for (int c = 0; c < numCoordinates(); ++c) {
     const Coordinate& right = coordinates_[c];
@@ -247,10 +250,7 @@ std::string Model::coupledAxesMirrorProblem() const {
       const multibody::TreeNode& nb = tree_->node(b[i]);
       const std::string which = pair + ", coupled axis " + std::to_string(i) + ": ";
       if (na.kind != nb.kind) return which + "a rotation against a translation";
-      // As for the coordinates' own axes (buildMirrorMap): reflect z; a
-      // rotation's axis is an axial vector.
-      Eigen::Vector3d mirrored = reflect.cwiseProduct(groundAxis(a[i]));
-      if (na.kind == multibody::NodeKind::Revolute) mirrored = -mirrored;
+      const Eigen::Vector3d mirrored = mirroredAxis(groundAxis(a[i]), na.kind == multibody::NodeKind::Revolute);
       const double d = mirrored.dot(groundAxis(b[i]));
       if (std::abs(std::abs(d) - 1.0) > 1e-6) return which + "the axes are not mirror images at the default posture";
       const double sign = d > 0.0 ? 1.0 : -1.0;
