@@ -303,6 +303,7 @@ void evaluatePath(const Model& model, const multibody::TreeData& data, const Mus
     return vel;
   };
   Eigen::Matrix<double, 3, Eigen::Dynamic> Ja(3, n), Jb(3, n);
+  size_t jbVertex = v.size();  // the vertex whose Jacobian Jb holds: a segment's end is the next one's start
   size_t contact = 0;
   for (size_t i = 0; i + 1 < v.size(); ++i) {
     if (isArc(v, i)) {
@@ -316,8 +317,10 @@ void evaluatePath(const Model& model, const multibody::TreeData& data, const Mus
     out.length += len;
     if (len <= 0.0) continue;  // coincident points: no direction, no moment arm
     const Eigen::Vector3d unit = d / len;
-    jacobian(v[i].point, Ja);
+    if (jbVertex == i) Ja.swap(Jb);
+    else jacobian(v[i].point, Ja);
     jacobian(v[i + 1].point, Jb);
+    jbVertex = i + 1;
     out.momentArms -= (Jb - Ja).transpose() * unit;
     if (qdot) out.lengtheningSpeed += unit.dot(velocity(v[i + 1].point) - velocity(v[i].point));
   }
