@@ -21,6 +21,7 @@
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/model/coordinate_function.hpp"
 #include "model_spec_compare.hpp"
+#include "path_length.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_parser.hpp"
 #include "predgait/model/model_writer.hpp"
@@ -389,12 +390,7 @@ TEST(OsimImport, CustomJointAxesThatFollowACoordinateThroughFunctions) {
   // The muscle crossing the knee: moment arms through the coupled axes are
   // -dl/dq (central differences, the shared helper).
   const predgait::geometry::MusclePath path = predgait::geometry::musclePath(model, 0);
-  auto length = [&](const Eigen::VectorXd& x) {
-    predgait::geometry::PathGeometry g;
-    predgait::multibody::forwardKinematics(model.tree(), data, x);
-    predgait::geometry::evaluatePath(model, data, path, x, g);
-    return Eigen::VectorXd::Constant(1, g.length);
-  };
+  const auto length = predgait::testing::pathLengthFunction(model, path);
   for (double a : {-1.7, -1.2, -0.7, -0.3, 0.05}) {
     Eigen::VectorXd q(2);
     q[hip] = 0.2;
