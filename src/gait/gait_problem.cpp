@@ -8,6 +8,8 @@
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
+#include "musculoskeletal_constraints.hpp"
+#include "predgait/gait/goals/effort_goals.hpp"
 
 namespace predgait::gait {
 
@@ -25,6 +27,7 @@ double boundScale(const ocp::Bounds& b) {
 struct GaitWorkspace : ocp::Workspace {
   explicit GaitWorkspace(const MusculoskeletalDynamics& d) : data(d) {}
   MusculoskeletalDynamics::Data data;
+  std::vector<double> values;  ///< constraint values when only the Jacobian is wanted
 };
 
 void requireFinitePositive(double v, const std::string& what) {
@@ -32,6 +35,12 @@ void requireFinitePositive(double v, const std::string& what) {
 }
 
 }  // namespace
+
+GoalList defaultObjective() {
+  return {std::make_shared<MuscleActivationGoal>(1.0, 3.0), std::make_shared<MotorActivationGoal>(1.0, 2.0),
+          std::make_shared<JointAccelerationGoal>(1e-3), std::make_shared<SlackControlGoal>(1e-5),
+          std::make_shared<PassiveTorqueGoal>(1e-3)};
+}
 
 GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& geometry,
                          GaitProblemSettings settings)
@@ -76,17 +85,8 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
   // The base link's node: the last node of the floating-base chain.
   for (int i = 0; i < model.tree().size(); ++i)
     if (model.coordinate(model.tree().nodeCoordinate(i)).floatingBase) baseNode_ = i;
-  if ((!settings_.midlineGoals.empty() || !settings_.footSeparations.empty()) && baseNode_ < 0)
-    throw Error("gait problem: midline goals and foot separations need a floating base");
-  for (const MidlineGoal& g : settings_.midlineGoals) {
-    if (g.weight < 0.0) throw Error("gait problem: a midline goal on " + g.point.link + " has a negative weight");
-    midline_.push_back({model.station(g.point.link, g.point.point), g.weight});
-  }
-  for (const FootSeparation& f : settings_.footSeparations)
-    separation_.push_back({model.station(f.right.link, f.right.point), model.station(f.left.link, f.left.point)});
   declareVariables();
-  declarePathConstraints();
-  declareIntegrals();
+  declareGoalsAndConstraints();
   declareBoundary();
   validate();
 }
@@ -201,153 +201,57 @@ void GaitProblem::declareVariables() {
   }
 }
 
-void GaitProblem::declarePathConstraints() {
-  const Model& mdl = model();
+void GaitProblem::declareGoalsAndConstraints() {
+  // Path constraints: the musculoskeletal dynamics first, then the settings'.
+  constraints_.push_back(std::make_unique<MusculoskeletalConstraints>());
+  for (const auto& c : settings_.pathConstraints) {
+    if (!c) throw Error("gait problem: a path constraint of the settings is null");
+    constraints_.push_back(c->clone());
+  }
   ocp::Sparsity& g = pathSparsity();
-  rowSkeletal_ = numPathConstraints();
-  for (int j = 0; j < n_; ++j) {
-    const int r = addPathConstraint("residual " + mdl.coordinate(j).name, ocp::Bounds::fixed(0.0));
-    // In body weights (times 1 m for rotations): residuals of order one.
-    setPathConstraintScale(r, bodyWeight_);
-  }
-  const auto pq = dynamics_.skeletalPatternQ();
-  const auto pa = dynamics_.skeletalPatternQddot();
-  skel_.q.assign(n_ * n_, -1);
-  skel_.qdot.assign(n_ * n_, -1);
-  skel_.qddot.assign(n_ * n_, -1);
-  skel_.muscleState.assign(n_ * m_, -1);
-  skel_.motor.assign(n_ * k_, -1);
-  for (int j = 0; j < n_; ++j) {
-    const int row = rowSkeletal_ + j;
-    for (int c = 0; c < n_; ++c)
-      if (pq(j, c)) skel_.q[j * n_ + c] = g.add(row, nodeX(qState(c)));
-    for (int c = 0; c < n_; ++c)
-      if (pq(j, c)) skel_.qdot[j * n_ + c] = g.add(row, nodeX(qdotState(c)));
-    for (int c = 0; c < n_; ++c)
-      if (pa(j, c)) skel_.qddot[j * n_ + c] = g.add(row, nodeU(qddotControl(c)));
-  }
-  for (int i = 0; i < m_; ++i)
-    for (int c : dynamics_.muscles()[i].coordinates)
-      skel_.muscleState[c * m_ + i] =
-          g.add(rowSkeletal_ + c, nodeX(compliant(i) ? tendonState(i) : activationState(i)));
-  for (int k = 0; k < k_; ++k) {
-    const int c = dynamics_.motors()[k].coordinate;
-    skel_.motor[c * k_ + k] = g.add(rowSkeletal_ + c, nodeX(motorState(k)));
-  }
-
-  rowTendon_ = numPathConstraints();
-  tendonRow_.assign(m_, -1);
-  tendonQ_.assign(m_, {});
-  tendonQdot_.assign(m_, {});
-  tendonA_.assign(m_, -1);
-  tendonF_.assign(m_, -1);
-  tendonFdot_.assign(m_, -1);
-  {
-    for (int i = 0; i < m_; ++i) {
-      if (!compliant(i)) continue;
-      const auto& mu = dynamics_.muscles()[i];
-      const int row = addPathConstraint("tendon equilibrium " + mu.name, ocp::Bounds::fixed(0.0));
-      for (int c : mu.coordinates) tendonQ_[i].push_back({c, g.add(row, nodeX(qState(c)))});
-      for (int c : mu.coordinates) tendonQdot_[i].push_back({c, g.add(row, nodeX(qdotState(c)))});
-      tendonRow_[i] = row;
-      tendonA_[i] = g.add(row, nodeX(activationState(i)));
-      tendonF_[i] = g.add(row, nodeX(tendonState(i)));
-      tendonFdot_[i] = g.add(row, nodeU(tendonRateControl(i)));
+  for (auto& c : constraints_) {
+    c->bind(*this);
+    const int first = numPathConstraints();
+    constraintRow_.push_back(first);
+    constraintEntry_.push_back(g.size());
+    for (const PathConstraint::Row& row : c->rows()) {
+      const int r = addPathConstraint(row.name, row.bounds);
+      if (row.scale != 1.0) setPathConstraintScale(r, row.scale);
     }
+    for (const auto& [row, col] : c->pattern()) g.add(first + row, col);
+    maxConstraintRows_ = std::max(maxConstraintRows_, static_cast<int>(c->rows().size()));
   }
-
-  rowActivation_ = numPathConstraints();
-  for (int i = 0; i < m_; ++i) {
-    const auto& mu = dynamics_.muscles()[i];
-    // e >= 0 and e <= 1, in units of 1 / tau_a.
-    const int lo = addPathConstraint("excitation >= 0 " + mu.name, ocp::Bounds(0.0, kInf));
-    const int up = addPathConstraint("excitation <= 1 " + mu.name, ocp::Bounds(-kInf, 0.0));
-    setPathConstraintScale(lo, 1.0 / mu.timeConstants.activation);
-    setPathConstraintScale(up, 1.0 / mu.timeConstants.activation);
-    actLowerA_.push_back(g.add(lo, nodeX(activationState(i))));
-    actLowerAdot_.push_back(g.add(lo, nodeU(activationRateControl(i))));
-    actUpperA_.push_back(g.add(up, nodeX(activationState(i))));
-    actUpperAdot_.push_back(g.add(up, nodeU(activationRateControl(i))));
-  }
-
-  rowSeparation_ = numPathConstraints();
-  const auto& tree = mdl.tree();
-  for (size_t k = 0; k < separation_.size(); ++k) {
-    const int row = addPathConstraint("foot separation " + settings_.footSeparations[k].right.link + "-" +
-                                          settings_.footSeparations[k].left.link,
-                                      ocp::Bounds(settings_.footSeparations[k].minimum, kInf));
-    std::vector<int> entries(n_, -1);
-    for (int c = 0; c < n_; ++c) {
-      const bool moves = tree.coordinateMovesNode(c, separation_[k].first.node) ||
-                         tree.coordinateMovesNode(c, separation_[k].second.node) ||
-                         tree.coordinateMovesNode(c, baseNode_);
-      if (moves) entries[c] = g.add(row, nodeX(qState(c)));
-    }
-    separationQ_.push_back(entries);
-  }
-}
-
-double GaitProblem::lateralOffset(const multibody::TreeData& data, const multibody::Station& s,
-                                  Eigen::VectorXd* grad) const {
-  // d = (p - o) . e, o and e the base node's origin and z axis in ground.
-  const Eigen::Vector3d p = multibody::stationPosition(data, s);
-  const Eigen::Vector3d o = data.position[baseNode_];
-  const Eigen::Vector3d e = data.rotation[baseNode_].col(2);
-  const double d = (p - o).dot(e);
-  if (grad) {
-    const auto& tree = model().tree();
-    Eigen::Matrix<double, 3, Eigen::Dynamic> Jp(3, n_), Jo(3, n_);
-    multibody::stationJacobian(tree, data, s, Jp);
-    multibody::stationJacobian(tree, data, multibody::Station{baseNode_, Eigen::Vector3d::Zero()}, Jo);
-    *grad = (Jp - Jo).transpose() * e;
-    // The axis turns with the base: de/dq_k = omega_k x e.
-    for (int k = baseNode_; k >= 0; k = tree.node(k).parent)
-      (*grad)[tree.nodeCoordinate(k)] += data.couplingSlope[k] * (p - o).dot(data.subspace[k].head<3>().cross(e));
-  }
-  return d;
-}
-
-void GaitProblem::declareIntegrals() {
-  const ObjectiveWeights& w = settings_.weights;
+  // Goals: one integral each, unless the goal has nothing to act on here.
   ocp::Sparsity& L = integrandSparsity();
-  if (m_ > 0) {
-    intActivation_ = addIntegral("muscle activation");
-    weightOfIntegral_.push_back(w.activation);
-    for (int i = 0; i < m_; ++i) LActivation_.push_back(L.add(intActivation_, nodeX(activationState(i))));
+  for (const auto& description : settings_.objective) {
+    if (!description) throw Error("gait problem: a goal of the objective is null");
+    if (!(description->weight >= 0.0) || !std::isfinite(description->weight))
+      throw Error("gait problem: goal " + description->kind() + " has weight " + text::formatNumber(description->weight) +
+                  " (it must be finite and not negative)");
+    std::unique_ptr<Goal> goal = description->clone();
+    goal->bind(*this);
+    if (goal->empty()) continue;
+    std::string name = goal->label();
+    // Two goals of one kind (two midline goals) get distinct integral names.
+    for (int copy = 2; std::count(integralNames().begin(), integralNames().end(), name) > 0;
+         ++copy)
+      name = goal->label() + " " + std::to_string(copy);
+    const int k = addIntegral(name);
+    goalEntry_.push_back(L.size());
+    for (int col : goal->columns()) L.add(k, col);
+    goalsNeedDynamicsJacobian_ = goalsNeedDynamicsJacobian_ || goal->gradientNeedsDynamicsJacobian();
+    goals_.push_back(std::move(goal));
   }
-  if (k_ > 0) {
-    intMotor_ = addIntegral("motor activation");
-    weightOfIntegral_.push_back(w.motor);
-    for (int k = 0; k < k_; ++k) LMotor_.push_back(L.add(intMotor_, nodeX(motorState(k))));
+}
+
+double GaitProblem::objectiveTerm(int k, double integral, double distance, double duration) const {
+  const Goal& goal = *goals_.at(k);
+  switch (goal.divideBy) {
+    case DivideBy::Distance: return goal.weight * integral / distance;
+    case DivideBy::Duration: return goal.weight * integral / duration;
+    case DivideBy::None: break;
   }
-  intAcceleration_ = addIntegral("joint acceleration");
-  weightOfIntegral_.push_back(w.acceleration);
-  for (int j = 0; j < n_; ++j) LAcceleration_.push_back(L.add(intAcceleration_, nodeU(qddotControl(j))));
-  if (m_ > 0) {
-    intSlack_ = addIntegral("slack controls");
-    weightOfIntegral_.push_back(w.slack);
-    for (int i = 0; i < m_; ++i) LSlackA_.push_back(L.add(intSlack_, nodeU(activationRateControl(i))));
-    LSlackF_.assign(m_, -1);
-    for (int i = 0; i < m_; ++i)
-      if (compliant(i)) LSlackF_[i] = L.add(intSlack_, nodeU(tendonRateControl(i)));
-  }
-  if (!midline_.empty()) {
-    intMidline_ = addIntegral("midline");
-    weightOfIntegral_.push_back(w.midline);
-    LMidlineQ_.assign(n_, -1);
-    const auto& tree = model().tree();
-    for (int c = 0; c < n_; ++c) {
-      bool moves = tree.coordinateMovesNode(c, baseNode_);
-      for (const LateralPoint& lp : midline_) moves = moves || tree.coordinateMovesNode(c, lp.station.node);
-      if (moves) LMidlineQ_[c] = L.add(intMidline_, nodeX(qState(c)));
-    }
-  }
-  if (!dynamics_.limitTorqueCoordinates().empty()) {
-    intPassive_ = addIntegral("passive torque");
-    weightOfIntegral_.push_back(w.passiveTorque);
-    for (int c : dynamics_.limitTorqueCoordinates())
-      LPassive_.push_back({L.add(intPassive_, nodeX(qState(c))), L.add(intPassive_, nodeX(qdotState(c)))});
-  }
+  return goal.weight * integral;
 }
 
 void GaitProblem::declareBoundary() {
@@ -435,7 +339,8 @@ void GaitProblem::evaluateNode(const ocp::NodeInput& in, ocp::NodeOutput& out, o
     }
   }
 
-  MusculoskeletalDynamics::Data& d = static_cast<GaitWorkspace*>(ws)->data;
+  GaitWorkspace& w = *static_cast<GaitWorkspace*>(ws);
+  MusculoskeletalDynamics::Data& d = w.data;
   const bool needDynamics = out.g || out.gJac || out.L || out.LJac;
   if (!needDynamics) return;
   MusculoskeletalDynamics::Input mi;
@@ -446,159 +351,54 @@ void GaitProblem::evaluateNode(const ocp::NodeInput& in, ocp::NodeOutput& out, o
   mi.normTendonForce = x + 2 * n_ + m_;  // the tendon states, by slot
   mi.normTendonForceRate = u + n_ + m_;
   mi.motorActivation = x + motorState(0);
-  // Integrands need the kinematics and passive torques too; the Jacobian
-  // only when the path Jacobian is wanted.
-  dynamics_.evaluate(mi, d, out.gJac != nullptr);
+  // Goals need the kinematics and passive torques too; the partial blocks
+  // only for the path Jacobian (or a goal whose gradient uses them).
+  const bool withJacobian = out.gJac != nullptr || (out.LJac != nullptr && goalsNeedDynamicsJacobian_);
+  dynamics_.evaluate(mi, d, withJacobian);
+  const GaitNode node{*this, x, u, d, withJacobian};
 
-  if (out.g) {
-    for (int j = 0; j < n_; ++j) out.g[rowSkeletal_ + j] = d.skeletalResidual[j];
-    for (int i = 0; i < m_; ++i)
-      if (compliant(i)) out.g[tendonRow_[i]] = d.tendonResidual[i];
-    for (int i = 0; i < m_; ++i) {
-      const auto c = muscle::activationConstraints(dynamics_.muscles()[i].timeConstants, x[activationState(i)],
-                                                   u[activationRateControl(i)]);
-      out.g[rowActivation_ + 2 * i] = c.lower;
-      out.g[rowActivation_ + 2 * i + 1] = c.upper;
-    }
-    for (size_t k = 0; k < separation_.size(); ++k)
-      out.g[rowSeparation_ + k] =
-          lateralOffset(d.tree, separation_[k].first, nullptr) - lateralOffset(d.tree, separation_[k].second, nullptr);
+  if (out.g || out.gJac) {
+    w.values.resize(maxConstraintRows_);
+    for (size_t c = 0; c < constraints_.size(); ++c)
+      constraints_[c]->evaluate(node, out.g ? out.g + constraintRow_[c] : w.values.data(),
+                                out.gJac ? out.gJac + constraintEntry_[c] : nullptr);
   }
-  if (out.gJac) {
-    double* J = out.gJac;
-    for (int j = 0; j < n_; ++j)
-      for (int c = 0; c < n_; ++c) {
-        const int e = j * n_ + c;
-        if (skel_.q[e] >= 0) J[skel_.q[e]] = d.dR_dq(j, c);
-        if (skel_.qdot[e] >= 0) J[skel_.qdot[e]] = d.dR_dqdot(j, c);
-        if (skel_.qddot[e] >= 0) J[skel_.qddot[e]] = d.dR_dqddot(j, c);
-      }
-    for (int j = 0; j < n_; ++j)
-      for (int i = 0; i < m_; ++i)
-        if (skel_.muscleState[j * m_ + i] >= 0)
-          J[skel_.muscleState[j * m_ + i]] = compliant(i) ? d.dR_dNormTendonForce(j, i) : d.dR_dActivation(j, i);
-    for (int j = 0; j < n_; ++j)
-      for (int k = 0; k < k_; ++k)
-        if (skel_.motor[j * k_ + k] >= 0) J[skel_.motor[j * k_ + k]] = d.dR_dMotorActivation(j, k);
-    {
-      for (int i = 0; i < m_; ++i) {
-        if (!compliant(i)) continue;
-        for (const auto& [c, e] : tendonQ_[i]) J[e] = d.dT_dq(i, c);
-        for (const auto& [c, e] : tendonQdot_[i]) J[e] = d.dT_dqdot(i, c);
-        J[tendonA_[i]] = d.dT_dActivation[i];
-        J[tendonF_[i]] = d.dT_dNormTendonForce[i];
-        J[tendonFdot_[i]] = d.dT_dNormTendonForceRate[i];
-      }
+  if (out.L || out.LJac)
+    for (size_t k = 0; k < goals_.size(); ++k) {
+      const double value = goals_[k]->evaluate(node, out.LJac ? out.LJac + goalEntry_[k] : nullptr);
+      if (out.L) out.L[k] = value;
     }
-    for (int i = 0; i < m_; ++i) {
-      const auto c = muscle::activationConstraints(dynamics_.muscles()[i].timeConstants, x[activationState(i)],
-                                                   u[activationRateControl(i)]);
-      J[actLowerA_[i]] = c.dLower_dActivation;
-      J[actLowerAdot_[i]] = c.dLower_dActivationRate;
-      J[actUpperA_[i]] = c.dUpper_dActivation;
-      J[actUpperAdot_[i]] = c.dUpper_dActivationRate;
-    }
-    Eigen::VectorXd gr(n_), gl(n_);
-    for (size_t k = 0; k < separation_.size(); ++k) {
-      lateralOffset(d.tree, separation_[k].first, &gr);
-      lateralOffset(d.tree, separation_[k].second, &gl);
-      for (int c = 0; c < n_; ++c)
-        if (separationQ_[k][c] >= 0) J[separationQ_[k][c]] = gr[c] - gl[c];
-    }
-  }
-
-  if (out.L || out.LJac) {
-    const double p = settings_.weights.activationExponent;
-    if (intActivation_ >= 0) {
-      double s = 0.0;
-      for (int i = 0; i < m_; ++i) {
-        const double a = x[activationState(i)];
-        s += std::pow(a, p);
-        if (out.LJac) out.LJac[LActivation_[i]] = p * std::pow(a, p - 1.0) / m_;
-      }
-      if (out.L) out.L[intActivation_] = s / m_;
-    }
-    if (intMotor_ >= 0) {
-      double s = 0.0;
-      for (int k = 0; k < k_; ++k) {
-        const double a = x[motorState(k)];
-        s += a * a;
-        if (out.LJac) out.LJac[LMotor_[k]] = 2.0 * a / k_;
-      }
-      if (out.L) out.L[intMotor_] = s / k_;
-    }
-    {
-      double s = 0.0;
-      for (int j = 0; j < n_; ++j) {
-        const double a = u[qddotControl(j)] / accelerationUnit_[j];
-        s += a * a;
-        if (out.LJac) out.LJac[LAcceleration_[j]] = 2.0 * a / accelerationUnit_[j] / n_;
-      }
-      if (out.L) out.L[intAcceleration_] = s / n_;
-    }
-    if (intSlack_ >= 0) {
-      const int count = m_ + numTendon_;
-      double s = 0.0;
-      for (int i = 0; i < m_; ++i) {
-        const double a = u[activationRateControl(i)];
-        s += a * a;
-        if (out.LJac) out.LJac[LSlackA_[i]] = 2.0 * a / count;
-        if (compliant(i)) {
-          const double f = u[tendonRateControl(i)];
-          s += f * f;
-          if (out.LJac) out.LJac[LSlackF_[i]] = 2.0 * f / count;
-        }
-      }
-      if (out.L) out.L[intSlack_] = s / count;
-    }
-    if (intMidline_ >= 0) {
-      double sum = 0.0;
-      Eigen::VectorXd grad(n_), total = Eigen::VectorXd::Zero(n_);
-      const double count = static_cast<double>(midline_.size());
-      for (const LateralPoint& lp : midline_) {
-        const double dist = lateralOffset(d.tree, lp.station, out.LJac ? &grad : nullptr);
-        sum += lp.weight * dist * dist;
-        if (out.LJac) total += (2.0 * lp.weight * dist / count) * grad;
-      }
-      if (out.L) out.L[intMidline_] = sum / count;
-      if (out.LJac)
-        for (int c = 0; c < n_; ++c)
-          if (LMidlineQ_[c] >= 0) out.LJac[LMidlineQ_[c]] = total[c];
-    }
-    if (intPassive_ >= 0) {
-      const auto& limited = dynamics_.limitTorqueCoordinates();
-      const double count = static_cast<double>(limited.size());
-      double s = 0.0;
-      for (size_t i = 0; i < limited.size(); ++i) {
-        const auto& pt = d.passive[limited[i]];
-        const double unit = bodyWeight_ * hipHeight_;
-        const double t = pt.torque / unit;
-        s += t * t;
-        if (out.LJac) {
-          out.LJac[LPassive_[i].first] = 2.0 * t * pt.dTorque_dq / unit / count;
-          out.LJac[LPassive_[i].second] = 2.0 * t * pt.dTorque_dqdot / unit / count;
-        }
-      }
-      if (out.L) out.L[intPassive_] = s / count;
-    }
-  }
 }
 
 void GaitProblem::evaluateEndpoint(const ocp::EndpointInput& in, ocp::EndpointOutput& out, ocp::Workspace*) const {
   const int fwd = qState(forward_);
   const double distance = in.xf[fwd] - in.x0[fwd];
   if (out.objective || out.objectiveGradient) {
-    double effort = 0.0;
-    for (int k = 0; k < numIntegrals(); ++k) effort += weightOfIntegral_[k] * in.integrals[k];
     // Guard only against division by zero; the speed constraint keeps the
-    // distance at v T > 0 at any feasible point.
+    // distance at v T > 0 at any feasible point, and T is bounded below.
     const double d = std::abs(distance) > 1e-12 ? distance : 1e-12;
-    const double phi = effort / d;
-    if (out.objective) *out.objective = phi;
+    const double T = in.finalTime;
+    // Sums by divisor, each divided once.
+    double perDistance = 0.0, perDuration = 0.0, plain = 0.0;
+    for (int k = 0; k < numGoals(); ++k) {
+      const double term = goals_[k]->weight * in.integrals[k];
+      switch (goals_[k]->divideBy) {
+        case DivideBy::Distance: perDistance += term; break;
+        case DivideBy::Duration: perDuration += term; break;
+        case DivideBy::None: plain += term; break;
+      }
+    }
+    const double phiDistance = perDistance / d, phiDuration = perDuration / T;
+    if (out.objective) *out.objective = phiDistance + phiDuration + plain;
     if (out.objectiveGradient) {
-      for (int k = 0; k < numIntegrals(); ++k) out.objectiveGradient[endI(k)] = weightOfIntegral_[k] / d;
-      out.objectiveGradient[endXf(fwd)] = -phi / d;
-      out.objectiveGradient[endX0(fwd)] = phi / d;
+      for (int k = 0; k < numGoals(); ++k) {
+        const DivideBy by = goals_[k]->divideBy;
+        const double divisor = by == DivideBy::Distance ? d : by == DivideBy::Duration ? T : 1.0;
+        out.objectiveGradient[endI(k)] = goals_[k]->weight / divisor;
+      }
+      out.objectiveGradient[endXf(fwd)] = -phiDistance / d;
+      out.objectiveGradient[endX0(fwd)] = phiDistance / d;
+      out.objectiveGradient[endT()] = -phiDuration / T;
     }
   }
   if (out.b) {

@@ -238,7 +238,7 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
   // ---- Objective terms over the half cycle.
   const auto& names = problem.integralNames();
   for (int i = 0; i < problem.numIntegrals(); ++i)
-    s.objectiveTerms.push_back({names[i], problem.integralWeights()[i] * integrals[i] / distance});
+    s.objectiveTerms.push_back({names[i], problem.objectiveTerm(i, integrals[i], distance, T)});
 
   // ---- Metrics.
   GaitMetrics& mt = s.metrics;

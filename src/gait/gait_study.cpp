@@ -9,6 +9,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/gait/gait_output.hpp"
+#include "predgait/gait/goals/goal_catalog.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 
@@ -93,15 +94,72 @@ private:
   json root_;
 };
 
+// One goal's or constraint's entry of the problem file, for the goal catalog.
+class JsonGoalFields final : public GoalFields {
+public:
+  JsonGoalFields(const StudyReader& r, const json& entry, std::string where)
+      : r_(r), entry_(entry), where_(std::move(where)) {
+    if (!entry_.is_object()) r_.fail(where_, "must be an object");
+  }
+  bool has(const std::string& key) const override { return entry_.contains(key); }
+  double number(const std::string& key, double fallback) const override {
+    return r_.number(entry_, key, path(key), fallback);
+  }
+  std::string text(const std::string& key, const std::string& fallback) const override {
+    return r_.text(entry_, key, path(key), fallback);
+  }
+  BodyPoint bodyPoint(const std::string& key) const override {
+    if (!entry_.contains(key)) fail(key, "missing: a point {\"link\": ..., \"point\": [x, y, z]}");
+    return readBodyPoint(entry_.at(key), path(key), false).point;
+  }
+  std::vector<WeightedBodyPoint> weightedBodyPoints(const std::string& key) const override {
+    if (!entry_.contains(key) || !entry_.at(key).is_array() || entry_.at(key).empty())
+      fail(key, "must be a non-empty list of {\"link\", \"point\", \"weight\"}");
+    std::vector<WeightedBodyPoint> out;
+    const json& list = entry_.at(key);
+    for (size_t i = 0; i < list.size(); ++i) out.push_back(readBodyPoint(list[i], path(key) + "[" + std::to_string(i) + "]", true));
+    return out;
+  }
+  void allowOnly(const std::vector<std::string>& keys) const override {
+    r_.allowOnly(entry_, where_, std::set<std::string>(keys.begin(), keys.end()));
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const override {
+    r_.fail(path(key), message);
+  }
+
+private:
+  std::string path(const std::string& key) const { return where_ + "." + key; }
+  WeightedBodyPoint readBodyPoint(const json& v, const std::string& where, bool weighted) const {
+    if (!v.is_object()) r_.fail(where, "must be an object {\"link\": ..., \"point\": [x, y, z]}");
+    if (weighted) r_.allowOnly(v, where, {"link", "point", "weight"});
+    else r_.allowOnly(v, where, {"link", "point"});
+    WeightedBodyPoint bp;
+    bp.point.link = r_.text(v, "link", where + ".link", "");
+    if (bp.point.link.empty()) r_.fail(where + ".link", "missing: the link the point is fixed in");
+    if (v.contains("point")) {
+      const json& pt = v.at("point");
+      if (!pt.is_array() || pt.size() != 3 || !pt[0].is_number() || !pt[1].is_number() || !pt[2].is_number())
+        r_.fail(where + ".point", "must be [x, y, z] in the link frame, m");
+      bp.point.point = Eigen::Vector3d(pt[0].get<double>(), pt[1].get<double>(), pt[2].get<double>());
+    }
+    bp.weight = r_.number(v, "weight", where + ".weight", 1.0);
+    if (!(bp.weight >= 0.0)) r_.fail(where + ".weight", "must not be negative");
+    return bp;
+  }
+  const StudyReader& r_;
+  const json& entry_;
+  std::string where_;
+};
+
 }  // namespace
 
 GaitStudy readGaitStudyFile(const std::string& path) {
   const StudyReader r(path, readInputFile(path, "problem file"));
   const json& j = r.root();
   r.allowOnly(j, "",
-              {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "weights",
-               "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "threads", "progress_interval",
-               "ipopt", "geometry", "comment", "midline_goals", "foot_separation"});
+              {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
+               "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "threads",
+               "progress_interval", "ipopt", "geometry", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
   s.modelFile = r.resolve(r.text(j, "model", "model", ""), true);
@@ -132,18 +190,6 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   s.problem.muscles.simplePassiveStiffness = r.number(simple, "passive_stiffness", "simple_muscle.passive_stiffness",
                                                       s.problem.muscles.simplePassiveStiffness);
 
-  const json& w = r.object(j, "weights");
-  r.allowOnly(w, "weights", {"activation", "activation_exponent", "motor", "acceleration", "slack", "passive_torque"});
-  ObjectiveWeights& ow = s.problem.weights;
-  ow.activation = r.number(w, "activation", "weights.activation", ow.activation);
-  ow.activationExponent = r.number(w, "activation_exponent", "weights.activation_exponent", ow.activationExponent);
-  ow.motor = r.number(w, "motor", "weights.motor", ow.motor);
-  ow.acceleration = r.number(w, "acceleration", "weights.acceleration", ow.acceleration);
-  ow.slack = r.number(w, "slack", "weights.slack", ow.slack);
-  ow.passiveTorque = r.number(w, "passive_torque", "weights.passive_torque", ow.passiveTorque);
-  for (double v : {ow.activation, ow.motor, ow.acceleration, ow.slack, ow.passiveTorque})
-    if (v < 0.0) r.fail("weights", "weights must not be negative");
-
   const json& cb = r.object(j, "coordinate_bounds");
   for (auto it = cb.begin(); it != cb.end(); ++it)
     s.problem.coordinateBounds[it.key()] = r.pair(it.value(), "coordinate_bounds." + it.key());
@@ -172,46 +218,19 @@ GaitStudy readGaitStudyFile(const std::string& path) {
     p.minDuration = d.lower;
     p.maxDuration = d.upper;
   }
-  auto bodyPoint = [&](const json& v, const std::string& where) {
-    if (!v.is_object()) r.fail(where, "must be an object {\"link\": ..., \"point\": [x, y, z]}");
-    r.allowOnly(v, where, {"link", "point", "weight"});
-    BodyPoint bp;
-    bp.link = r.text(v, "link", where + ".link", "");
-    if (bp.link.empty()) r.fail(where + ".link", "missing: the link the point is fixed in");
-    if (v.contains("point")) {
-      const json& pt = v.at("point");
-      if (!pt.is_array() || pt.size() != 3 || !pt[0].is_number() || !pt[1].is_number() || !pt[2].is_number())
-        r.fail(where + ".point", "must be [x, y, z] in the link frame, m");
-      bp.point = Eigen::Vector3d(pt[0].get<double>(), pt[1].get<double>(), pt[2].get<double>());
-    }
-    return bp;
-  };
-  if (j.contains("midline_goals")) {
-    const json& goals = j.at("midline_goals");
-    if (!goals.is_array()) r.fail("midline_goals", "must be a list of {link, point, weight}");
-    for (size_t i = 0; i < goals.size(); ++i) {
-      const std::string where = "midline_goals[" + std::to_string(i) + "]";
-      MidlineGoal g;
-      g.point = bodyPoint(goals[i], where);
-      g.weight = r.number(goals[i], "weight", where + ".weight", 1.0);
-      if (g.weight < 0.0) r.fail(where + ".weight", "must not be negative");
-      p.midlineGoals.push_back(g);
-    }
+  if (j.contains("objective")) {
+    const json& list = j.at("objective");
+    if (!list.is_array() || list.empty()) r.fail("objective", "must be a non-empty list of goals {\"goal\": ...}");
+    p.objective.clear();
+    for (size_t i = 0; i < list.size(); ++i)
+      p.objective.push_back(makeGoal(JsonGoalFields(r, list[i], "objective[" + std::to_string(i) + "]")));
   }
-  if (j.contains("foot_separation")) {
-    const json& seps = j.at("foot_separation");
-    if (!seps.is_array()) r.fail("foot_separation", "must be a list of {right, left, minimum}");
-    for (size_t i = 0; i < seps.size(); ++i) {
-      const std::string where = "foot_separation[" + std::to_string(i) + "]";
-      if (!seps[i].is_object()) r.fail(where, "must be an object {right, left, minimum}");
-      r.allowOnly(seps[i], where, {"right", "left", "minimum"});
-      if (!seps[i].contains("right") || !seps[i].contains("left")) r.fail(where, "needs right and left points");
-      FootSeparation f;
-      f.right = bodyPoint(seps[i].at("right"), where + ".right");
-      f.left = bodyPoint(seps[i].at("left"), where + ".left");
-      f.minimum = r.number(seps[i], "minimum", where + ".minimum", 0.0);
-      p.footSeparations.push_back(f);
-    }
+  if (j.contains("path_constraints")) {
+    const json& list = j.at("path_constraints");
+    if (!list.is_array()) r.fail("path_constraints", "must be a list of constraints {\"constraint\": ...}");
+    for (size_t i = 0; i < list.size(); ++i)
+      p.pathConstraints.push_back(
+          makePathConstraint(JsonGoalFields(r, list[i], "path_constraints[" + std::to_string(i) + "]")));
   }
   const std::string guess = r.text(j, "initial_guess", "initial_guess", "cold");
   if (guess != "cold") {

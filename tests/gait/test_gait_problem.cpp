@@ -13,6 +13,8 @@
 #include "predgait/gait/gait_metrics.hpp"
 #include "predgait/gait/gait_problem.hpp"
 #include "predgait/gait/gait_study.hpp"
+#include "predgait/gait/goals/body_point_goals.hpp"
+#include "predgait/gait/goals/effort_goals.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
@@ -69,9 +71,10 @@ void checkGaitDerivatives(gait::MuscleModel muscleModel, bool rigidTendons = fal
   settings.muscles.model = muscleModel;
   settings.muscles.rigidTendons = rigidTendons;
   // The optional goals too: feet near the midline, feet kept apart.
-  settings.midlineGoals.push_back({{"foot_r", Eigen::Vector3d(0.1, 0.0, 0.02)}, 1.0});
-  settings.midlineGoals.push_back({{"toes_l", Eigen::Vector3d(0.02, 0.0, -0.01)}, 0.5});
-  settings.footSeparations.push_back({{"foot_r", Eigen::Vector3d::Zero()}, {"foot_l", Eigen::Vector3d::Zero()}, 0.05});
+  settings.objective.push_back(std::make_shared<gait::MidlineGoal>(std::vector<gait::WeightedBodyPoint>{
+      {{"foot_r", Eigen::Vector3d(0.1, 0.0, 0.02)}, 1.0}, {{"toes_l", Eigen::Vector3d(0.02, 0.0, -0.01)}, 0.5}}));
+  settings.pathConstraints.push_back(std::make_shared<gait::FootSeparationConstraint>(
+      gait::BodyPoint{"foot_r", Eigen::Vector3d::Zero()}, gait::BodyPoint{"foot_l", Eigen::Vector3d::Zero()}, 0.05));
   const gait::GaitProblem problem(b.model, b.geometry, settings);
   predgait::ocp::TranscriptionOptions options;
   options.intervals = 4;
@@ -194,25 +197,38 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
   const fs::path f = scratch() / "walk.json";
   std::ofstream(f) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.3, "mesh": {"intervals": 20, "scheme": "trapezoidal"},
     "muscle_model": "simple", "simple_muscle": {"max_force_body_weights": 2.0},
-    "weights": {"activation": 2, "activation_exponent": 2}, "coordinate_bounds": {"pelvis_ty": [0.5, 1.2]},
+    "objective": [{"goal": "muscle_activation", "weight": 2, "exponent": 2},
+                  {"goal": "midline", "divide_by": "duration", "points": [{"link": "foot_r", "point": [0.1, 0, 0], "weight": 2}]}],
+    "coordinate_bounds": {"pelvis_ty": [0.5, 1.2]},
     "half_cycle_duration": [0.2, 0.8], "ipopt": {"tol": 1e-3, "max_iter": 50, "mu_strategy": "monotone"},
-    "midline_goals": [{"link": "foot_r", "point": [0.1, 0, 0], "weight": 2}],
-    "foot_separation": [{"right": {"link": "foot_r"}, "left": {"link": "foot_l"}, "minimum": 0.04}]})";
+    "path_constraints": [{"constraint": "foot_separation", "right": {"link": "foot_r"}, "left": {"link": "foot_l"}, "minimum": 0.04}]})";
   const gait::GaitStudy s = gait::readGaitStudyFile(f.string());
   EXPECT_EQ(s.problem.targetSpeed, 1.3);
   EXPECT_EQ(s.meshIntervals, 20);
   EXPECT_EQ(s.scheme, predgait::ocp::SchemeKind::Trapezoidal);
   EXPECT_EQ(s.problem.muscles.model, gait::MuscleModel::Simple);
   EXPECT_EQ(s.problem.muscles.simpleMaxForceBodyWeights, 2.0);
-  EXPECT_EQ(s.problem.weights.activationExponent, 2.0);
+  ASSERT_EQ(s.problem.objective.size(), 2u);
+  const auto* activation = dynamic_cast<const gait::MuscleActivationGoal*>(s.problem.objective[0].get());
+  ASSERT_NE(activation, nullptr);
+  EXPECT_EQ(activation->exponent, 2.0);
+  EXPECT_EQ(activation->weight, 2.0);
+  EXPECT_EQ(activation->divideBy, gait::DivideBy::Distance);
   EXPECT_EQ(s.problem.coordinateBounds.at("pelvis_ty").upper, 1.2);
   EXPECT_EQ(s.problem.minDuration, 0.2);
   ASSERT_EQ(s.ipoptOptions.size(), 3u);
-  ASSERT_EQ(s.problem.midlineGoals.size(), 1u);
-  EXPECT_EQ(s.problem.midlineGoals[0].weight, 2.0);
-  EXPECT_EQ(s.problem.midlineGoals[0].point.point.x(), 0.1);
-  ASSERT_EQ(s.problem.footSeparations.size(), 1u);
-  EXPECT_EQ(s.problem.footSeparations[0].minimum, 0.04);
+  const auto* midline = dynamic_cast<const gait::MidlineGoal*>(s.problem.objective[1].get());
+  ASSERT_NE(midline, nullptr);
+  EXPECT_EQ(midline->weight, 1.0);
+  EXPECT_EQ(midline->divideBy, gait::DivideBy::Duration);
+  ASSERT_EQ(midline->points.size(), 1u);
+  EXPECT_EQ(midline->points[0].weight, 2.0);
+  EXPECT_EQ(midline->points[0].point.point.x(), 0.1);
+  ASSERT_EQ(s.problem.pathConstraints.size(), 1u);
+  const auto* separation = dynamic_cast<const gait::FootSeparationConstraint*>(s.problem.pathConstraints[0].get());
+  ASSERT_NE(separation, nullptr);
+  EXPECT_EQ(separation->minimum, 0.04);
+  EXPECT_EQ(separation->left.link, "foot_l");
   EXPECT_NE(s.modelFile.find("biped3d.urdf"), std::string::npos);
 }
 

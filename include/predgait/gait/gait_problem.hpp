@@ -13,61 +13,36 @@
 //            equilibrium), activation bounds on da/dt (excitation in [0, 1])
 //  boundary  x(T) = mirror(x(0)) except the forward translation;
 //            q_fwd(T) - q_fwd(0) = v T
-//  objective (sum_k w_k integral L_k dt) / (q_fwd(T) - q_fwd(0)), each L_k
-//            the mean over its elements of one effort term.
+//  objective sum_k w_k (integral L_k dt) / D_k over the goals k, D_k the
+//            distance travelled q_fwd(T) - q_fwd(0), the duration T or 1.
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "predgait/gait/goals/goal.hpp"
 #include "predgait/gait/musculoskeletal_dynamics.hpp"
 #include "predgait/ocp/problem.hpp"
 #include "predgait/ocp/trajectory.hpp"
 
 namespace predgait::gait {
 
-/// Weights of the effort terms (each term is the mean over its elements,
-/// integrated over time; the sum is divided by the distance travelled).
-/// Defaults: docs/gait-problem.md says where each comes from.
-struct ObjectiveWeights {
-  double activation = 1.0;          ///< muscle activations a^p
-  double activationExponent = 3.0;  ///< p
-  double motor = 1.0;               ///< torque-motor activations a_m^2
-  /// Joint accelerations, dimensionless by dynamic similarity:
-  /// (qddot / (g/h))^2 for rotations, (qddot / g)^2 for translations (h the
-  /// hip height), so the weight means the same for a bird and a human.
-  double acceleration = 1e-3;
-  double slack = 1e-5;              ///< slack controls (da/dt)^2 and (dF~_T/dt)^2, 1/s^2
-  double passiveTorque = 1e-3;      ///< limit torques (tau / (m g h))^2
-  double midline = 1.0;             ///< midline goals (each goal has its own weight too), 1/m^2 * d^2
-};
-
-/// A point fixed in a link (link frame coordinates).
-struct BodyPoint {
-  std::string link;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-};
-
-/// Keeps a point (head, foot) near the body's midline: adds the mean of
-/// weight * d^2 over the goals to the objective (term "midline"), d the
-/// point's distance from the floating base's sagittal (x-y) plane.
-struct MidlineGoal {
-  BodyPoint point;
-  double weight = 1.0;
-};
-
-/// Keeps the feet apart: (p_right - p_left) . z_base >= minimum at every
-/// node (z_base the floating base's lateral axis), so the legs never cross.
-struct FootSeparation {
-  BodyPoint right, left;
-  double minimum = 0.0;  ///< m
-};
+/// Today's objective (docs/gait-problem.md, "The default objective"):
+/// muscle activations cubed (weight 1), motor activations squared (1),
+/// joint accelerations (1e-3), slack controls (1e-5) and limit torques
+/// (1e-3), each divided by the distance travelled.
+GoalList defaultObjective();
 
 struct GaitProblemSettings {
   double targetSpeed = 1.0;                ///< m/s, > 0
   std::string forwardCoordinate = "pelvis_tx";  ///< the translation along x
   MuscleModelSettings muscles;
-  ObjectiveWeights weights;
+  /// The objective's goals, in order (each one integral); a copy of each is
+  /// bound to the problem. Goals with nothing to act on in the model (motor
+  /// goals without motors) are left out.
+  GoalList objective = defaultObjective();
+  /// Path constraints beyond the dynamics (foot separation, point distance).
+  PathConstraintList pathConstraints;
   /// Coordinate range overrides (rad or m) by name.
   std::map<std::string, ocp::Bounds> coordinateBounds;
   /// Speed and acceleration bounds; <= 0 derives them from the hip height h
@@ -85,8 +60,6 @@ struct GaitProblemSettings {
   /// Half-cycle duration bounds, s; <= 0: derived from the cold-start guess
   /// (one third to three times it).
   double minDuration = 0.0, maxDuration = 0.0;
-  std::vector<MidlineGoal> midlineGoals;
-  std::vector<FootSeparation> footSeparations;
 };
 
 class GaitProblem : public ocp::Problem {
@@ -118,8 +91,21 @@ public:
   /// The same for the controls (used to build the second half cycle).
   const std::vector<int>& controlMirror() const { return controlMirror_; }
   const std::vector<int>& controlMirrorSign() const { return controlMirrorSign_; }
-  /// Names of the integrals (effort terms) and their weights, in order.
-  const std::vector<double>& integralWeights() const { return weightOfIntegral_; }
+  /// The bound goals, one integral each, in order (integralNames()).
+  int numGoals() const { return static_cast<int>(goals_.size()); }
+  const Goal& goal(int k) const { return *goals_[k]; }
+  /// The path constraints: the musculoskeletal ones first (skeletal
+  /// residuals, tendon equilibrium, excitation bounds), then the settings'.
+  int numConstraintGroups() const { return static_cast<int>(constraints_.size()); }
+  const PathConstraint& constraintGroup(int c) const { return *constraints_[c]; }
+  /// Goal k's share of the objective, w_k I_k / D_k.
+  double objectiveTerm(int k, double integral, double distance, double duration) const;
+
+  /// Units the goals use: g/h (rotations) or g (translations) per
+  /// coordinate; body weight m g; the floating base's body node (-1: none).
+  double accelerationUnit(int coordinate) const { return accelerationUnit_[coordinate]; }
+  double bodyWeight() const { return bodyWeight_; }
+  int baseNode() const { return baseNode_; }
 
   /// The cold start (DESIGN.md): the pelvis moving forward at the target
   /// speed at its default height, every other coordinate at its default,
@@ -141,8 +127,7 @@ public:
 
 private:
   void declareVariables();
-  void declarePathConstraints();
-  void declareIntegrals();
+  void declareGoalsAndConstraints();
   void declareBoundary();
 
   MusculoskeletalDynamics dynamics_;
@@ -150,40 +135,19 @@ private:
   int n_, m_, k_;
   int numTendon_ = 0;  ///< MTUs with a tendon-force state
   int forward_ = -1;
+  int baseNode_ = -1;
   double bodyWeight_ = 0.0;
   double hipHeight_ = 1.0;
   std::vector<double> accelerationUnit_;  ///< g/h (rotations) or g (translations)
   std::vector<int> stateMirror_, stateMirrorSign_, controlMirror_, controlMirrorSign_;
 
-  // Path-constraint layout.
-  int rowSkeletal_ = 0, rowTendon_ = 0, rowActivation_ = 0;
-  // Indices into the path-Jacobian value array, by block.
-  struct SkeletalEntries {
-    std::vector<int> q, qdot, qddot;          ///< n x n, -1 where absent
-    std::vector<int> muscleState;             ///< n x m (F~_T or a), -1 where absent
-    std::vector<int> motor;                   ///< n x k
-  } skel_;
-  std::vector<std::vector<std::pair<int, int>>> tendonQ_, tendonQdot_;  ///< per muscle: (coordinate, entry)
-  std::vector<int> tendonRow_, tendonA_, tendonF_, tendonFdot_;  ///< per muscle (-1: rigid/simple)
-  std::vector<int> actLowerA_, actLowerAdot_, actUpperA_, actUpperAdot_;
-  // Integrals and their Jacobian entries.
-  std::vector<double> weightOfIntegral_;
-  int intActivation_ = -1, intMotor_ = -1, intAcceleration_ = -1, intSlack_ = -1, intPassive_ = -1;
-  std::vector<int> LActivation_, LMotor_, LAcceleration_, LSlackA_, LSlackF_;
-  std::vector<std::pair<int, int>> LPassive_;  ///< per limited coordinate: (q entry, qdot entry)
-  // Midline goals and foot separations: stations, reference frame, entries.
-  struct LateralPoint {
-    multibody::Station station;
-    double weight = 1.0;
-  };
-  std::vector<LateralPoint> midline_;
-  std::vector<std::pair<multibody::Station, multibody::Station>> separation_;
-  int baseNode_ = -1;  ///< the floating base's body node
-  int intMidline_ = -1, rowSeparation_ = 0;
-  std::vector<int> LMidlineQ_;                 ///< entry per coordinate (-1: none)
-  std::vector<std::vector<int>> separationQ_;  ///< per separation: entry per coordinate (-1: none)
-  /// Lateral offset (p - o) . z_base of a station and its q-gradient (n).
-  double lateralOffset(const multibody::TreeData& data, const multibody::Station& s, Eigen::VectorXd* grad) const;
+  // Bound goals and constraints, each with where its values start.
+  std::vector<std::unique_ptr<Goal>> goals_;
+  std::vector<int> goalEntry_;  ///< first integrand-Jacobian entry
+  bool goalsNeedDynamicsJacobian_ = false;
+  std::vector<std::unique_ptr<PathConstraint>> constraints_;
+  std::vector<int> constraintRow_, constraintEntry_;
+  int maxConstraintRows_ = 0;
   // Dynamics Jacobian entries of the motors.
   std::vector<int> fMotorA_, fMotorE_;
   // Boundary rows.

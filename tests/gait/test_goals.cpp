@@ -1,0 +1,407 @@
+// Goals and path constraints: today's objective and constraints unchanged
+// (values recorded before the goals existed), every goal's and
+// constraint's derivatives exact, known answers, the problem-file
+// composition and its errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "predgait/core/error.hpp"
+#include "predgait/gait/gait_problem.hpp"
+#include "predgait/gait/gait_study.hpp"
+#include "predgait/gait/goals/body_point_goals.hpp"
+#include "predgait/gait/goals/coordinate_phase_goal.hpp"
+#include "predgait/gait/goals/effort_goals.hpp"
+#include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/model/model_locator.hpp"
+#include "predgait/multibody/kinematics.hpp"
+#include "predgait/multibody/stations.hpp"
+#include "predgait/ocp/transcription.hpp"
+#include "predgait/solver/derivative_checker.hpp"
+
+namespace gait = predgait::gait;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Loaded {
+  predgait::Model model;
+  predgait::geometry::MuscleGeometrySet geometry;
+  explicit Loaded(const std::string& file)
+      : model(predgait::Model::fromFile(predgait::findModelFile(file))),
+        geometry(predgait::geometry::loadOrFitMuscleGeometry(model)) {}
+};
+Loaded& tinamou() {
+  static Loaded l("tinamou/tinamou.urdf");
+  return l;
+}
+Loaded& biped() {
+  static Loaded l("biped3d/biped3d.urdf");
+  return l;
+}
+
+// One recorded case: the point and the values at it.
+struct Recorded {
+  std::map<std::string, Eigen::VectorXd> vectors;
+};
+std::map<std::string, Recorded> readRecordedValues() {
+  std::ifstream in(std::string(PREDGAIT_TEST_DATA_DIR) + "/gait_values_before_goals.txt");
+  EXPECT_TRUE(in.good()) << "tests/data/gait_values_before_goals.txt is missing";
+  std::map<std::string, Recorded> out;
+  std::string line, current;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "case") {
+      words >> current;
+      continue;
+    }
+    int count = 0;
+    words >> count;
+    Eigen::VectorXd v(count);
+    for (int i = 0; i < count; ++i) {
+      std::getline(in, line);
+      v[i] = std::stod(line);
+    }
+    out[current].vectors[key] = v;
+  }
+  return out;
+}
+
+predgait::ocp::TranscriptionOptions threeIntervals() {
+  predgait::ocp::TranscriptionOptions o;
+  o.intervals = 3;
+  o.threads = 1;
+  return o;
+}
+
+// |a - b| <= 1e-12 |b| element by element (exact zeros must stay zero).
+void expectSameValues(const Eigen::VectorXd& now, const Eigen::VectorXd& before, const std::string& what) {
+  ASSERT_EQ(now.size(), before.size()) << what;
+  double worst = 0.0;
+  int worstAt = -1;
+  for (int i = 0; i < now.size(); ++i) {
+    const double err = std::abs(now[i] - before[i]);
+    const double allowed = 1e-12 * std::abs(before[i]);
+    if (err > allowed && err - allowed > worst) {
+      worst = err - allowed;
+      worstAt = i;
+    }
+  }
+  EXPECT_EQ(worstAt, -1) << what << ": entry " << worstAt << " is " << (worstAt >= 0 ? now[worstAt] : 0.0)
+                         << ", recorded " << (worstAt >= 0 ? before[worstAt] : 0.0);
+}
+
+void compareWithRecorded(const Recorded& r, const Loaded& l, const gait::GaitProblemSettings& settings) {
+  const gait::GaitProblem problem(l.model, l.geometry, settings);
+  predgait::ocp::Transcription nlp(problem, threeIntervals());
+  const Eigen::VectorXd& z = r.vectors.at("z");
+  ASSERT_EQ(z.size(), nlp.numVariables());
+  Eigen::VectorXd objective(1), gradient(nlp.numVariables()), g(nlp.numConstraints());
+  objective[0] = nlp.objective(z.data());
+  nlp.gradient(z.data(), gradient.data());
+  nlp.constraints(z.data(), g.data());
+  expectSameValues(objective, r.vectors.at("objective"), "objective");
+  expectSameValues(gradient, r.vectors.at("gradient"), "gradient");
+  expectSameValues(g, r.vectors.at("constraints"), "constraints");
+}
+
+}  // namespace
+
+TEST(Goals, TheDefaultObjectiveAndTheConstraintsAreTheRecordedOnes) {
+  const auto recorded = readRecordedValues();
+  ASSERT_EQ(recorded.size(), 3u);
+  gait::GaitProblemSettings hill;
+  hill.targetSpeed = 2.62;
+  compareWithRecorded(recorded.at("tinamou_hill"), tinamou(), hill);
+  gait::GaitProblemSettings simple = hill;
+  simple.muscles.model = gait::MuscleModel::Simple;
+  compareWithRecorded(recorded.at("tinamou_simple"), tinamou(), simple);
+  // The biped with the old weights activation_exponent 2, acceleration 2e-3,
+  // two midline points and a foot separation, stated as goals.
+  gait::GaitProblemSettings b;
+  b.targetSpeed = 1.2;
+  b.objective = {std::make_shared<gait::MuscleActivationGoal>(1.0, 2.0),
+                 std::make_shared<gait::MotorActivationGoal>(1.0),
+                 std::make_shared<gait::JointAccelerationGoal>(2e-3),
+                 std::make_shared<gait::SlackControlGoal>(1e-5),
+                 std::make_shared<gait::MidlineGoal>(std::vector<gait::WeightedBodyPoint>{
+                     {{"foot_r", Eigen::Vector3d(0.1, 0.0, 0.02)}, 1.0},
+                     {{"toes_l", Eigen::Vector3d(0.02, 0.0, -0.01)}, 0.5}}),
+                 std::make_shared<gait::PassiveTorqueGoal>(1e-3)};
+  b.pathConstraints = {std::make_shared<gait::FootSeparationConstraint>(
+      gait::BodyPoint{"foot_r", Eigen::Vector3d::Zero()}, gait::BodyPoint{"foot_l", Eigen::Vector3d::Zero()}, 0.05)};
+  compareWithRecorded(recorded.at("biped3d_goals"), biped(), b);
+}
+
+namespace {
+
+// Every goal and constraint at once, with every divisor.
+gait::GaitProblemSettings everyGoal(gait::MuscleModel muscles) {
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  s.muscles.model = muscles;
+  auto phase = std::make_shared<gait::CoordinatePhaseGoal>("hip_flexion_l", "pelvis_rotation", -1.0, 0.7,
+                                                           gait::DivideBy::Duration);
+  phase->amplitudeB = 0.1;
+  s.objective = {std::make_shared<gait::MuscleActivationGoal>(1.0, 3.0),
+                 std::make_shared<gait::MuscleExcitationGoal>(10.0, 3.0, gait::DivideBy::Distance),
+                 std::make_shared<gait::MotorActivationGoal>(1.0, 2.0, gait::DivideBy::None),
+                 std::make_shared<gait::MotorExcitationGoal>(2.0, 3.0, gait::DivideBy::Duration),
+                 std::make_shared<gait::JointAccelerationGoal>(1e-3),
+                 std::make_shared<gait::SlackControlGoal>(1e-5, gait::DivideBy::None),
+                 std::make_shared<gait::PassiveTorqueGoal>(1e-3),
+                 std::make_shared<gait::MidlineGoal>(
+                     std::vector<gait::WeightedBodyPoint>{{{"foot_r", Eigen::Vector3d(0.1, 0.0, 0.02)}, 1.0},
+                                                          {{"tibia_l", Eigen::Vector3d(0.0, -0.1, 0.03)}, 0.5}}),
+                 phase};
+  s.pathConstraints = {
+      std::make_shared<gait::FootSeparationConstraint>(gait::BodyPoint{"foot_r", Eigen::Vector3d::Zero()},
+                                                       gait::BodyPoint{"foot_l", Eigen::Vector3d::Zero()}, 0.05),
+      std::make_shared<gait::PointDistanceConstraint>(gait::BodyPoint{"tibia_r", Eigen::Vector3d(0, -0.2, 0)},
+                                                      gait::BodyPoint{"tibia_l", Eigen::Vector3d(0, -0.2, 0)}, 0.09,
+                                                      "xz"),
+      std::make_shared<gait::PointDistanceConstraint>(gait::BodyPoint{"foot_r", Eigen::Vector3d::Zero()},
+                                                      gait::BodyPoint{"foot_l", Eigen::Vector3d(0.05, 0, 0)}, 0.1,
+                                                      "xyz")};
+  return s;
+}
+
+// A point near the cold start with every variable perturbed.
+Eigen::VectorXd perturbed(predgait::ocp::Transcription& nlp, unsigned seed) {
+  Eigen::VectorXd z(nlp.numVariables()), lo(nlp.numVariables()), hi(nlp.numVariables());
+  nlp.initialGuess(z.data());
+  nlp.variableBounds(lo.data(), hi.data());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int j = 0; j < z.size(); ++j) {
+    z[j] += 0.05 * u(rng);
+    z[j] = std::clamp(z[j], std::isfinite(lo[j]) ? lo[j] : z[j], std::isfinite(hi[j]) ? hi[j] : z[j]);
+  }
+  return z;
+}
+
+void checkEveryGoal(gait::MuscleModel muscles) {
+  const gait::GaitProblem problem(biped().model, biped().geometry, everyGoal(muscles));
+  ASSERT_EQ(problem.numGoals(), 9);
+  ASSERT_EQ(problem.numConstraintGroups(), 4);
+  predgait::ocp::Transcription nlp(problem, threeIntervals());
+  nlp.setInitialGuess(problem.coldStart());
+  for (unsigned seed : {3u, 4u}) {
+    const Eigen::VectorXd z = perturbed(nlp, seed);
+    const auto report = predgait::solver::checkDerivatives(nlp, z, predgait::solver::DerivativeCheckOptions());
+    EXPECT_LE(report.maxError(), 1e-6) << report.describe();
+    EXPECT_EQ(report.undeclaredCount, 0) << report.describe();
+  }
+}
+
+}  // namespace
+
+TEST(Goals, EveryGoalAndConstraintHasExactDerivativesHill) { checkEveryGoal(gait::MuscleModel::Hill); }
+TEST(Goals, EveryGoalAndConstraintHasExactDerivativesSimple) { checkEveryGoal(gait::MuscleModel::Simple); }
+
+namespace {
+// The goals' values at one node of a problem, by evaluating the node.
+struct NodeValues {
+  Eigen::VectorXd L, g;
+};
+NodeValues evaluateNode(const gait::GaitProblem& problem, const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+  NodeValues v;
+  v.L = Eigen::VectorXd::Zero(problem.numIntegrals());
+  v.g = Eigen::VectorXd::Zero(problem.numPathConstraints());
+  auto ws = problem.createWorkspace();
+  predgait::ocp::NodeInput in;
+  in.x = x.data();
+  in.u = u.data();
+  predgait::ocp::NodeOutput out;
+  out.L = v.L.data();
+  out.g = v.g.data();
+  problem.evaluateNode(in, out, ws.get());
+  return v;
+}
+}  // namespace
+
+TEST(Goals, KnownAnswers) {
+  const Loaded& b = biped();
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  auto phase = std::make_shared<gait::CoordinatePhaseGoal>("hip_flexion_l", "pelvis_rotation", -1.0);
+  phase->amplitudeA = 0.5;
+  phase->amplitudeB = 0.1;
+  s.objective = {phase, std::make_shared<gait::MuscleExcitationGoal>(1.0, 2.0),
+                 std::make_shared<gait::MotorExcitationGoal>(1.0, 3.0),
+                 std::make_shared<gait::MidlineGoal>(
+                     std::vector<gait::WeightedBodyPoint>{{{"foot_r", Eigen::Vector3d::Zero()}, 2.0}})};
+  s.pathConstraints = {std::make_shared<gait::PointDistanceConstraint>(
+      gait::BodyPoint{"foot_r", Eigen::Vector3d::Zero()}, gait::BodyPoint{"foot_l", Eigen::Vector3d::Zero()}, 0.1,
+      "xz")};
+  const gait::GaitProblem problem(b.model, b.geometry, s);
+  const predgait::Model& m = b.model;
+  Eigen::VectorXd x = problem.coldStart().states.row(0).transpose();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(problem.numControls());
+  const int hl = m.findCoordinate("hip_flexion_l"), hr = m.findCoordinate("hip_flexion_r"),
+            rot = m.findCoordinate("pelvis_rotation");
+  x[problem.qState(hl)] = 0.4;
+  x[problem.qState(hr)] = -0.2;
+  x[problem.qState(rot)] = 0.05;
+  // Excitations: with a = 0.1 and da/dt = 0, e = a (the steady state).
+  for (int i = 0; i < problem.dynamics().numMuscles(); ++i) x[problem.activationState(i)] = 0.1;
+  u[problem.motorControl(0)] = 0.5;
+  u[problem.motorControl(1)] = -0.5;
+  const NodeValues v = evaluateNode(problem, x, u);
+  // Phase: ã = (0.4 - (-0.2)) / (2 * 0.5) = 0.6; the pelvis rotation is its
+  // own mirror with sign -1: b̃ = (0.05 + 0.05) / (2 * 0.1) = 0.5;
+  // (ã - (-1) b̃)² = 1.1² = 1.21.
+  EXPECT_NEAR(v.L[0], 1.21, 1e-12);
+  EXPECT_NEAR(v.L[1], 0.01, 1e-12);    // mean e² = 0.1²
+  EXPECT_NEAR(v.L[2], 0.125, 1e-12);   // mean |e_m|³ = 0.5³
+  // Midline and point distance by hand from the kinematics.
+  predgait::multibody::TreeData data(m.tree());
+  predgait::multibody::forwardKinematics(m.tree(), data, x.head(m.numCoordinates()));
+  const Eigen::Vector3d pr = predgait::multibody::stationPosition(data, m.station("foot_r", Eigen::Vector3d::Zero()));
+  const Eigen::Vector3d pl = predgait::multibody::stationPosition(data, m.station("foot_l", Eigen::Vector3d::Zero()));
+  const int base = problem.baseNode();
+  const double lateral = (pr - data.position[base]).dot(data.rotation[base].col(2));
+  EXPECT_NEAR(v.L[3], 2.0 * lateral * lateral, 1e-12);
+  const double dx = pr.x() - pl.x(), dz = pr.z() - pl.z();
+  EXPECT_NEAR(v.g[problem.numPathConstraints() - 1], dx * dx + dz * dz, 1e-12);
+}
+
+TEST(Goals, ObjectiveDividesEachGoalByItsOwnDivisor) {
+  // One goal per divisor: the endpoint objective is w1 I1 / d + w2 I2 / T + w3 I3.
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  s.objective = {std::make_shared<gait::MuscleActivationGoal>(2.0, 3.0, gait::DivideBy::Distance),
+                 std::make_shared<gait::JointAccelerationGoal>(3.0, gait::DivideBy::Duration),
+                 std::make_shared<gait::SlackControlGoal>(5.0, gait::DivideBy::None)};
+  const gait::GaitProblem problem(biped().model, biped().geometry, s);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(problem.numStates()), xf = x0;
+  xf[problem.qState(problem.forwardCoordinate())] = 0.8;
+  const double I[3] = {0.1, 0.2, 0.3};
+  predgait::ocp::EndpointInput in;
+  in.x0 = x0.data();
+  in.xf = xf.data();
+  in.finalTime = 0.5;
+  in.integrals = I;
+  double phi = 0.0;
+  predgait::ocp::EndpointOutput out;
+  out.objective = &phi;
+  problem.evaluateEndpoint(in, out, nullptr);
+  EXPECT_NEAR(phi, 2.0 * 0.1 / 0.8 + 3.0 * 0.2 / 0.5 + 5.0 * 0.3, 1e-14);
+  EXPECT_NEAR(problem.objectiveTerm(1, 0.2, 0.8, 0.5), 3.0 * 0.2 / 0.5, 1e-15);
+}
+
+TEST(Goals, GoalsWithNothingToActOnAreLeftOut) {
+  // The planar walker has no motors: the default motor goal adds no term.
+  Loaded walker("planar_walker/planar_walker.urdf");
+  const gait::GaitProblem problem(walker.model, walker.geometry, gait::GaitProblemSettings());
+  for (const std::string& name : problem.integralNames()) EXPECT_EQ(name.find("motor"), std::string::npos) << name;
+}
+
+TEST(Goals, BadGoalsAreClearErrorsBeforeSolving) {
+  const Loaded& b = biped();
+  auto expectError = [&](gait::GoalList objective, gait::PathConstraintList constraints, const std::string& fragment) {
+    gait::GaitProblemSettings s;
+    s.targetSpeed = 1.2;
+    s.objective = std::move(objective);
+    s.pathConstraints = std::move(constraints);
+    try {
+      const gait::GaitProblem problem(b.model, b.geometry, s);
+      ADD_FAILURE() << "no error for " << fragment;
+    } catch (const predgait::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectError({std::make_shared<gait::CoordinatePhaseGoal>("hip_flexion_x", "pelvis_rotation")}, {}, "hip_flexion_x");
+  expectError({std::make_shared<gait::CoordinatePhaseGoal>("hip_flexion_l", "pelvis_tilt")}, {}, "own mirror image");
+  expectError({std::make_shared<gait::MuscleActivationGoal>(-1.0)}, {}, "weight");
+  expectError({std::make_shared<gait::MuscleActivationGoal>(1.0, -2.0)}, {}, "exponent");
+  expectError({std::make_shared<gait::MidlineGoal>(
+                  std::vector<gait::WeightedBodyPoint>{{{"no_such_link", Eigen::Vector3d::Zero()}, 1.0}})},
+              {}, "no_such_link");
+  expectError({}, {std::make_shared<gait::PointDistanceConstraint>(gait::BodyPoint{"foot_r"}, gait::BodyPoint{"foot_l"},
+                                                                  0.1, "xw")},
+              "directions");
+}
+
+namespace {
+fs::path scratchFile(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("predgait_goals_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+std::string problemFile(const std::string& objective, const std::string& extra = "") {
+  return R"({"model": "biped3d/biped3d.urdf", "speed": 1.2, "objective": )" + objective + extra + "}";
+}
+void expectFileError(const std::string& text, const std::string& fragment) {
+  const fs::path f = scratchFile("bad.json");
+  std::ofstream(f) << text;
+  try {
+    gait::readGaitStudyFile(f.string());
+    ADD_FAILURE() << "no error for " << text;
+  } catch (const predgait::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(Goals, ProblemFileErrorsNameTheFileAndTheKey) {
+  expectFileError(problemFile(R"([{"goal": "muscle_effort"}])"), "unknown goal \"muscle_effort\"");
+  expectFileError(problemFile(R"([{"goal": "muscle_activation", "weight": -1}])"), "objective[0].weight");
+  expectFileError(problemFile(R"([{"goal": "muscle_activation", "exponent": -3}])"), "objective[0].exponent");
+  expectFileError(problemFile(R"([{"goal": "muscle_activation", "divide_by": "distanse"}])"), "objective[0].divide_by");
+  expectFileError(problemFile(R"([{"goal": "muscle_activation", "exponet": 2}])"), "objective[0].exponet");
+  expectFileError(problemFile(R"([{"weight": 1}])"), "objective[0].goal");
+  expectFileError(problemFile(R"([])"), "objective");
+  expectFileError(problemFile(R"([{"goal": "midline", "points": [{"link": "head", "pont": [0, 0, 0]}]}])"),
+                  "objective[0].points[0].pont");
+  expectFileError(problemFile(R"([{"goal": "slack"}])", R"(, "path_constraints": [{"constraint": "feet_apart"}])"),
+                  "unknown path constraint \"feet_apart\"");
+  expectFileError(problemFile(R"([{"goal": "slack"}])",
+                              R"(, "path_constraints": [{"constraint": "point_distance", "a": {"link": "foot_r"}, "b": {"link": "foot_l"}}])"),
+                  "path_constraints[0].minimum");
+  expectFileError(problemFile(R"([{"goal": "slack"}])", R"(, "weights": {"activation": 1})"), "\"weights\"");
+  expectFileError(problemFile(R"([{"goal": "slack"}])", R"(, "midline_goals": [])"), "\"midline_goals\"");
+}
+
+TEST(Goals, ProblemFileGoalNamingWhatTheModelLacksFailsBeforeSolving) {
+  // The file reads; building the problem (before any solve) names the coordinate.
+  const fs::path f = scratchFile("phase.json");
+  std::ofstream(f) << problemFile(R"([{"goal": "coordinate_phase", "a": "hip_flexion_l", "b": "tail_lateroflexion"}])");
+  const gait::GaitStudy study = gait::readGaitStudyFile(f.string());
+  try {
+    gait::GaitStudySetup setup(study);
+    ADD_FAILURE() << "a goal on a coordinate the model lacks was accepted";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("tail_lateroflexion"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Goals, ThePrintedCompositionReadsBackAsTheSame) {
+  gait::GaitProblemSettings s = everyGoal(gait::MuscleModel::Hill);
+  const std::string printed = gait::compositionJson(s.objective, s.pathConstraints);
+  EXPECT_NE(printed.find("\"goal\": \"coordinate_phase\""), std::string::npos) << printed;
+  // The printed composition is a problem file's objective and constraints.
+  std::string body = printed.substr(printed.find('{') + 1);
+  body = body.substr(0, body.rfind('}'));
+  const fs::path f = scratchFile("printed.json");
+  std::ofstream(f) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.2, )" << body << "}";
+  const gait::GaitStudy study = gait::readGaitStudyFile(f.string());
+  EXPECT_EQ(gait::compositionJson(study.problem.objective, study.problem.pathConstraints), printed);
+  // And the default list prints as documented.
+  const std::string defaults = gait::compositionJson(gait::defaultObjective(), {});
+  EXPECT_NE(defaults.find(R"({"goal": "muscle_activation", "weight": 1, "divide_by": "distance", "exponent": 3})"),
+            std::string::npos)
+      << defaults;
+  EXPECT_NE(defaults.find(R"({"goal": "joint_acceleration", "weight": 0.001, "divide_by": "distance"})"),
+            std::string::npos)
+      << defaults;
+}
