@@ -128,6 +128,84 @@ void evaluateRigidTendonMtu(const HillMtuParameters& p, double length, double le
   out.passiveFiberForce = Fmax * fPE.value;
 }
 
+namespace {
+
+// The fibre state from the fibre's projection x on the MTU line and its rate
+// y = dx/dt, given the partials of x and y with respect to the MTU inputs.
+// Both tendon variants differ only in how x and y depend on the inputs, so
+// the chain through the fibre geometry and the curves lives here once.
+void fiberStateFromProjection(const HillMtuParameters& p, double x, double y, double activation,
+                              const std::array<double, 5>& dx, const std::array<double, 5>& dy,
+                              HillMtuFiberState& out) {
+  const double lopt = p.optimalFiberLength;
+  const double vscale = p.maxContractionVelocity * lopt;
+  const double Fmax = p.maxIsometricForce;
+  const double w = lopt * std::sin(p.pennationAngleAtOptimal);
+  const double lM = std::sqrt(x * x + w * w);
+  const double cosA = x / lM;
+  const double dcosA_dx = w * w / (lM * lM * lM);
+  const double vM = y * cosA;
+  const double lMn = lM / lopt;
+  const double vMn = vM / vscale;
+  const CurveValue fL = activeForceLength(lMn);
+  const CurveValue fV = forceVelocity(vMn);
+  const CurveValue fPE = passiveForceLength(lMn, p.passive);
+  const double a = activation;
+
+  out.fiberLength = lM;
+  out.normFiberLength = lMn;
+  out.fiberVelocity = vM;
+  out.activeForceLengthMultiplier = fL.value;
+  out.activeFiberForce = Fmax * a * fL.value * fV.value;
+  out.passiveFiberForce = Fmax * fPE.value;
+  // dl_M/dx = cos(alpha); v_M = y cos(alpha(x)), so dv_M/dx = y dcos/dx and
+  // dv_M/dy = cos(alpha).
+  for (int j = 0; j < 5; ++j) {
+    const double dlM = cosA * dx[j];
+    const double dvM = y * dcosA_dx * dx[j] + cosA * dy[j];
+    const double dlMn = dlM / lopt;
+    const double dfL = fL.derivative * dlMn;
+    const double dfV = fV.derivative * dvM / vscale;
+    out.dFiberLength[j] = dlM;
+    out.dNormFiberLength[j] = dlMn;
+    out.dFiberVelocity[j] = dvM;
+    out.dActiveForceLengthMultiplier[j] = dfL;
+    out.dActiveFiberForce[j] = Fmax * a * (dfL * fV.value + fL.value * dfV);
+    out.dPassiveFiberForce[j] = Fmax * fPE.derivative * dlMn;
+  }
+  // Activation scales the active force directly and moves nothing else.
+  out.dActiveFiberForce[kHillActivation] += Fmax * fL.value * fV.value;
+}
+
+}  // namespace
+
+void evaluateHillMtuFiberState(const HillMtuParameters& p, const HillMtuInput& in, HillMtuFiberState& out) {
+  const double lts = p.tendonSlackLength;
+  const double FTdot = in.normTendonForceRate;
+  // Tendon length and velocity as in evaluateHillMtu: l_T = l_ts l~_T(F~_T),
+  // v_T = l_ts (dl~_T/dF~_T) dF~_T/dt.
+  const CurveValue lTn = tendonForceLengthInverse(in.normTendonForce, p.tendon);
+  const double g = lTn.derivative;
+  const double dg = -p.tendon.stiffness * g * g;
+  const double x = in.length - lts * lTn.value;
+  const double y = in.lengtheningSpeed - lts * g * FTdot;
+  std::array<double, 5> dx{}, dy{};
+  dx[kHillLength] = 1.0;
+  dx[kHillNormTendonForce] = -lts * g;
+  dy[kHillLengtheningSpeed] = 1.0;
+  dy[kHillNormTendonForce] = -lts * dg * FTdot;
+  dy[kHillNormTendonForceRate] = -lts * g;
+  fiberStateFromProjection(p, x, y, in.activation, dx, dy, out);
+}
+
+void evaluateRigidTendonFiberState(const HillMtuParameters& p, double length, double lengtheningSpeed,
+                                   double activation, HillMtuFiberState& out) {
+  std::array<double, 5> dx{}, dy{};
+  dx[kHillLength] = 1.0;
+  dy[kHillLengtheningSpeed] = 1.0;
+  fiberStateFromProjection(p, length - p.tendonSlackLength, lengtheningSpeed, activation, dx, dy, out);
+}
+
 double equilibriumNormTendonForce(const HillMtuParameters& p, double length, double lengtheningSpeed,
                                   double activation, double normTendonForceRate, double lower,
                                   double upper) {

@@ -93,6 +93,35 @@ struct RigidTendonMtuOutput {
 void evaluateRigidTendonMtu(const HillMtuParameters& p, double length, double lengtheningSpeed, double activation,
                             RigidTendonMtuOutput& out);
 
+/// The fibre's kinematics and forces with their exact partials with respect
+/// to the MTU inputs (l_MT, v_MT, a, F~_T, dF~_T/dt), each partial indexed by
+/// HillMtuInputIndex. Consumers of the fibre state that enter the NLP (the
+/// metabolic energy rate, fibre-work terms) need these; evaluateHillMtu does
+/// not compute them, so its hot path stays as benchmarked. For the rigid
+/// tendon the F~_T and dF~_T/dt columns are zero.
+struct HillMtuFiberState {
+  double fiberLength = 0.0;                  ///< l_M, m
+  double normFiberLength = 0.0;              ///< l~_M = l_M / l_opt
+  double fiberVelocity = 0.0;                ///< v_M, m/s (lengthening positive)
+  double activeForceLengthMultiplier = 0.0;  ///< f_L(l~_M)
+  double activeFiberForce = 0.0;             ///< F_max a f_L f_V, N, along the fibre (no damping)
+  double passiveFiberForce = 0.0;            ///< F_max f_PE(l~_M), N, along the fibre
+  std::array<double, 5> dFiberLength{};
+  std::array<double, 5> dNormFiberLength{};
+  std::array<double, 5> dFiberVelocity{};
+  std::array<double, 5> dActiveForceLengthMultiplier{};
+  std::array<double, 5> dActiveFiberForce{};
+  std::array<double, 5> dPassiveFiberForce{};
+};
+
+/// The compliant-tendon fibre state (same kinematics as evaluateHillMtu).
+void evaluateHillMtuFiberState(const HillMtuParameters& p, const HillMtuInput& in, HillMtuFiberState& out);
+
+/// The rigid-tendon fibre state (same kinematics as evaluateRigidTendonMtu);
+/// the columns kHillNormTendonForce and kHillNormTendonForceRate are zero.
+void evaluateRigidTendonFiberState(const HillMtuParameters& p, double length, double lengtheningSpeed,
+                                   double activation, HillMtuFiberState& out);
+
 /// Evaluates the MTU. Requires F~_T > shift - c3 (the tendon curve's
 /// asymptote) and l_MT > l_T(F~_T) when alpha_opt = 0.
 void evaluateHillMtu(const HillMtuParameters& p, const HillMtuInput& in, HillMtuOutput& out);
