@@ -52,7 +52,7 @@ void metabolicRate(const MetabolicParameters& p, const MetabolicInput& in, Metab
   const double dm_dFmax = massComputed ? p.density * lopt / p.specificTension : 0.0;
   const double dm_dlopt = massComputed ? Fmax * p.density / p.specificTension : 0.0;
 
-  // Recruitment (Bhargava eq. 3-4): slow fibres are recruited first, so
+  // Recruitment (Bhargava et al. 2004): slow fibres are recruited first, so
   // their share grows like sin(pi e / 2) and the fast share like
   // 1 - cos(pi e / 2).
   const double e = in.excitation;

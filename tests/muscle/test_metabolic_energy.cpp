@@ -228,14 +228,15 @@ TEST(MetabolicEnergy, PartialsMatchCentralDifferencesNearTheSmoothingSwitches) {
 }
 
 // ------------------------------------------------------------ hand values
-// Bhargava et al. 2004 (eqs. 1-9) with phi = 1, u_slow = f_s sin(pi e/2),
+// Bhargava et al. 2004 with the decay function phi = 1, u_slow = f_s sin(pi e/2),
 // u_fast = (1 - f_s)(1 - cos(pi e/2)):
 //   A = m (40 u_slow + 133 u_fast)
 //   M = m L (74 u_slow + 111 u_fast)
 //   S = -alpha v, alpha = 0.16 F_iso + 0.18 F_M (v <= 0), 0.157 F_M (v > 0),
 //       F_iso = a f_L F_max, F_M = F_ce + F_pe
 //   W = -F_ce v for v <= 0, 0 otherwise
-//   then S -= min(A + M + S + W, 0) and A + M + S >= 1 W/kg * m.
+//   then (OpenSim, PredSim) S -= min(A + M + S + W, 0), and
+//   (Umberger et al. 2003) A + M + S >= 1 W/kg * m.
 
 TEST(MetabolicEnergy, HandComputedIsometricFullExcitation) {
   // e = a = 1, l~ = 1, v = 0, f_s = 0.5, F_max = 1000 N, l_opt = 0.1 m,

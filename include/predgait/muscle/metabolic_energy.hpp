@@ -25,8 +25,8 @@ inline constexpr double kPredSimDefaultSpecificTension = 0.7e6;  // Pa
 /// OpenSim's and Moco's default specific tension (Bhargava2004Smoothed-
 /// MuscleMetabolics, Umberger2010MuscleMetabolicsProbe): 0.25 MPa.
 inline constexpr double kOpenSimDefaultSpecificTension = 0.25e6;  // Pa
-/// Muscle density, 1059.7 kg/m^3 (Mendez & Keys 1960), as PredSim
-/// (GetMuscleMass.m) and OpenSim use.
+/// Muscle density, 1059.7 kg/m^3: the value of PredSim (GetMuscleMass.m)
+/// and of OpenSim's metabolic probes.
 inline constexpr double kMuscleDensity = 1059.7;  // kg/m^3
 
 /// How the maintenance heat rate depends on the normalised fibre length.
@@ -50,14 +50,15 @@ struct MetabolicParameters {
   /// Muscle mass in kg; 0 (default): m = (F_max / sigma) rho l_opt.
   double providedMass = 0.0;
 
-  // Bhargava et al. 2004, Table 1 (W/kg).
+  // Bhargava et al. 2004 (W/kg), as OpenSim and PredSim use them.
   double activationConstantSlow = 40.0;    ///< A_slow
   double activationConstantFast = 133.0;   ///< A_fast
   double maintenanceConstantSlow = 74.0;   ///< M_slow
   double maintenanceConstantFast = 111.0;  ///< M_fast
   // Shortening heat, alpha = c_iso F_iso + c_sh F_fibre when shortening,
-  // alpha = c_len F_fibre when lengthening (Bhargava eqs. 7-8; OpenSim's
-  // use_force_dependent_shortening_prop_constant = true, as PredSim).
+  // alpha = c_len F_fibre when lengthening (Bhargava et al. 2004; OpenSim's
+  // use_force_dependent_shortening_prop_constant = true, as PredSim), with
+  // F_fibre = F_ce + F_pe and F_iso = a f_L F_max.
   double shorteningIsometricCoefficient = 0.16;  ///< c_iso
   double shorteningForceCoefficient = 0.18;      ///< c_sh
   double lengtheningForceCoefficient = 0.157;    ///< c_len
@@ -72,8 +73,8 @@ struct MetabolicParameters {
   double heatRateSmoothing = 10.0;  ///< b_h, kg/W (heat rate >= 1 W/kg)
   double lengthSmoothing = 50.0;    ///< b_L (Bhargava2004 length dependence only)
 
-  /// Raise the shortening heat so that A + M + S + W >= 0 (Bhargava; OpenSim
-  /// forbid_negative_total_power; PredSim does).
+  /// Raise the shortening heat so that A + M + S + W >= 0 (OpenSim's
+  /// forbid_negative_total_power, on in PredSim).
   bool forbidNegativeTotalPower = true;
   /// Keep the heat rate A + M + S at or above minimumHeatRate (Umberger et
   /// al. 2003 p. 104, adopted by OpenSim and PredSim).
