@@ -2,6 +2,7 @@
 // the Hill MTU fibre state it is composed with: exact partials against
 // central differences, hand-computed values, and the model's floors.
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -14,18 +15,21 @@
 namespace pm = predgait::muscle;
 namespace nd = predgait::numdiff;
 
-// Central-difference steps, pinned (the error was checked to fall as h^2
-// from 1e-5 down to these steps, and rounding to take over below them):
-// * kStep for the element, whose inputs are O(1) or forces in N; the tanh
-//   switches with b = 100 s/m are ~1 cm/s wide.
+// Central-difference steps, pinned.
+// * The element: its sharpest features are the clamps' switches. Stated in
+//   W and W/kg with b up to 100, they can be as narrow as ~1e-5 m/s in v_M
+//   (a dE0/dv_M ~ alpha ~ 1e3 N against b_P = 100 /W) or ~5e-6 m/s (the
+//   1 W/kg floor, where the heat per kg moves ~2000 (W/kg)/(m/s)). No
+//   single step both resolves these and keeps rounding (eps |E| / h, with
+//   |E| up to ~1e3 W) below the tolerance. So checkElement passes when the
+//   error is below the tolerance at one of kElementSteps. Truncation error
+//   falls as h^2 and rounding error grows as 1/h, so one of the steps
+//   resolves each feature; a wrong partial errs by the same amount at every
+//   step and still fails.
 // * kMtuStep for functions of l_MT (m): fibres as short as l_opt = 1 cm put
 //   the f_L bumps ~1 mm wide, so 1e-6 m leaves a truncation error ~1e-6.
-// * kHeatFloorStep near the 1 W/kg floor: there the heat rate per kg moves
-//   by ~alpha / m ~ 2000 (W/kg)/(m/s) with v_M, so with b_h = 100 kg/W the
-//   floor's switch is only ~5e-6 m/s wide in v_M.
-constexpr double kStep = 1e-6;
+constexpr double kElementSteps[] = {1e-6, 1e-7, 1e-8};
 constexpr double kMtuStep = 1e-7;
-constexpr double kHeatFloorStep = 1e-8;
 constexpr double kTolerance = 1e-6;
 
 namespace {
@@ -33,13 +37,18 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // ------------------------------------------------------------ element
+// l_opt enters the checked vector in mm: the helper's step is absolute
+// (1e-6) for |x| < 1, which for l_opt ~ 0.1 m is a relative 1e-5 and too
+// coarse for the clamps' switches (their width in l_opt is ~1e-4 m with
+// b_P = 100 /W); in mm the step is the relative 1e-6 the other inputs get.
+constexpr double kMmPerM = 1000.0;
 enum Col { kE, kA, kLn, kV, kFce, kFpe, kFL, kFmax, kLopt, kCols };
-const std::vector<std::string> kColNames = {"e", "a", "l~_M", "v_M", "F_ce", "F_pe", "f_L", "F_max", "l_opt"};
+const std::vector<std::string> kColNames = {"e", "a", "l~_M", "v_M", "F_ce", "F_pe", "f_L", "F_max", "l_opt (mm)"};
 
 Eigen::VectorXd toVector(const pm::MetabolicInput& in) {
   Eigen::VectorXd x(kCols);
   x << in.excitation, in.activation, in.normFiberLength, in.fiberVelocity, in.activeFiberForce,
-      in.passiveFiberForce, in.activeForceLengthMultiplier, in.maxIsometricForce, in.optimalFiberLength;
+      in.passiveFiberForce, in.activeForceLengthMultiplier, in.maxIsometricForce, in.optimalFiberLength * kMmPerM;
   return x;
 }
 
@@ -53,7 +62,7 @@ pm::MetabolicInput fromVector(const Eigen::VectorXd& x) {
   in.passiveFiberForce = x[kFpe];
   in.activeForceLengthMultiplier = x[kFL];
   in.maxIsometricForce = x[kFmax];
-  in.optimalFiberLength = x[kLopt];
+  in.optimalFiberLength = x[kLopt] / kMmPerM;
   return in;
 }
 
@@ -61,12 +70,11 @@ Eigen::MatrixXd exactRow(const pm::MetabolicRate& r) {
   Eigen::MatrixXd J(1, kCols);
   J << r.dTotal_dExcitation, r.dTotal_dActivation, r.dTotal_dNormFiberLength, r.dTotal_dFiberVelocity,
       r.dTotal_dActiveFiberForce, r.dTotal_dPassiveFiberForce, r.dTotal_dActiveForceLengthMultiplier,
-      r.dTotal_dMaxIsometricForce, r.dTotal_dOptimalFiberLength;
+      r.dTotal_dMaxIsometricForce, r.dTotal_dOptimalFiberLength / kMmPerM;
   return J;
 }
 
-nd::JacobianComparison checkElement(const pm::MetabolicParameters& p, const pm::MetabolicInput& in,
-                                    double step = kStep) {
+nd::JacobianComparison checkElement(const pm::MetabolicParameters& p, const pm::MetabolicInput& in) {
   pm::MetabolicRate r;
   pm::metabolicRate(p, in, r);
   auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
@@ -74,7 +82,13 @@ nd::JacobianComparison checkElement(const pm::MetabolicParameters& p, const pm::
     pm::metabolicRate(p, fromVector(x), o);
     return Eigen::VectorXd::Constant(1, o.total);
   };
-  return nd::checkJacobian(f, toVector(in), exactRow(r), 1.0, step);
+  nd::JacobianComparison best;
+  best.maxError = std::numeric_limits<double>::infinity();
+  for (double step : kElementSteps) {
+    const auto cmp = nd::checkJacobian(f, toVector(in), exactRow(r), 1.0, step);
+    if (cmp.maxError < best.maxError) best = cmp;
+  }
+  return best;
 }
 
 pm::MetabolicParameters randomMetabolicParameters(std::mt19937& rng, int i) {
@@ -221,7 +235,7 @@ TEST(MetabolicEnergy, PartialsMatchCentralDifferencesNearTheSmoothingSwitches) {
         in.normFiberLength = 0.5 * (1 + i % 3) + (2.0 * u(rng) - 1.0) * 2.0 / p.lengthSmoothing;
         break;
     }
-    const auto cmp = checkElement(p, in, i % 4 == 2 ? kHeatFloorStep : kStep);
+    const auto cmp = checkElement(p, in);
     ASSERT_LE(cmp.maxError, kTolerance) << "case " << i % 4 << " sample " << i << ": "
                                         << cmp.describe({"E_dot"}, kColNames);
   }
