@@ -120,6 +120,20 @@ public:
     for (size_t i = 0; i < list.size(); ++i) out.push_back(readBodyPoint(list[i], path(key) + "[" + std::to_string(i) + "]", true));
     return out;
   }
+  std::map<std::string, std::map<std::string, double>> numberTable(
+      const std::string& key, const std::vector<std::string>& allowed) const override {
+    const json& table = entry_.at(key);
+    if (!table.is_object()) fail(key, "must be an object {\"name\": {...}, ...}");
+    std::map<std::string, std::map<std::string, double>> out;
+    for (auto it = table.begin(); it != table.end(); ++it) {
+      const std::string where = path(key) + "." + it.key();
+      if (!it.value().is_object()) r_.fail(where, "must be an object of numbers");
+      r_.allowOnly(it.value(), where, std::set<std::string>(allowed.begin(), allowed.end()));
+      for (auto v = it.value().begin(); v != it.value().end(); ++v)
+        out[it.key()][v.key()] = r_.number(it.value(), v.key(), where + "." + v.key(), 0.0);
+    }
+    return out;
+  }
   void allowOnly(const std::vector<std::string>& keys) const override {
     r_.allowOnly(entry_, where_, std::set<std::string>(keys.begin(), keys.end()));
   }

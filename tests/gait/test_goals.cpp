@@ -18,6 +18,7 @@
 #include "predgait/gait/goals/coordinate_phase_goal.hpp"
 #include "predgait/gait/goals/effort_goals.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/gait/goals/metabolic_energy_goal.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
@@ -162,6 +163,12 @@ gait::GaitProblemSettings everyGoal(gait::MuscleModel muscles) {
                      std::vector<gait::WeightedBodyPoint>{{{"foot_r", Eigen::Vector3d(0.1, 0.0, 0.02)}, 1.0},
                                                           {{"tibia_l", Eigen::Vector3d(0.0, -0.1, 0.03)}, 0.5}}),
                  phase};
+  // Metabolic energy needs a fibre state (Hill MTUs).
+  if (muscles == gait::MuscleModel::Hill) {
+    auto metabolic = std::make_shared<gait::MetabolicEnergyGoal>(0.3, 2.0, gait::DivideBy::Distance);
+    metabolic->muscles["soleus_r"] = {0.8, 0.6e6};
+    s.objective.push_back(metabolic);
+  }
   s.pathConstraints = {
       std::make_shared<gait::FootSeparationConstraint>(gait::BodyPoint{"foot_r", Eigen::Vector3d::Zero()},
                                                        gait::BodyPoint{"foot_l", Eigen::Vector3d::Zero()}, 0.05),
@@ -190,7 +197,7 @@ Eigen::VectorXd perturbed(predgait::ocp::Transcription& nlp, unsigned seed) {
 
 void checkEveryGoal(gait::MuscleModel muscles) {
   const gait::GaitProblem problem(biped().model, biped().geometry, everyGoal(muscles));
-  ASSERT_EQ(problem.numGoals(), 9);
+  ASSERT_EQ(problem.numGoals(), muscles == gait::MuscleModel::Hill ? 10 : 9);
   ASSERT_EQ(problem.numConstraintGroups(), 4);
   predgait::ocp::Transcription nlp(problem, threeIntervals());
   nlp.setInitialGuess(problem.coldStart());
@@ -206,6 +213,85 @@ void checkEveryGoal(gait::MuscleModel muscles) {
 
 TEST(Goals, EveryGoalAndConstraintHasExactDerivativesHill) { checkEveryGoal(gait::MuscleModel::Hill); }
 TEST(Goals, EveryGoalAndConstraintHasExactDerivativesSimple) { checkEveryGoal(gait::MuscleModel::Simple); }
+TEST(Goals, EveryGoalAndConstraintHasExactDerivativesRigidTendons) {
+  gait::GaitProblemSettings s = everyGoal(gait::MuscleModel::Hill);
+  s.muscles.rigidTendons = true;
+  const gait::GaitProblem problem(biped().model, biped().geometry, s);
+  predgait::ocp::Transcription nlp(problem, threeIntervals());
+  nlp.setInitialGuess(problem.coldStart());
+  const auto report = predgait::solver::checkDerivatives(nlp, perturbed(nlp, 5), predgait::solver::DerivativeCheckOptions());
+  // The goals (metabolic energy through the rigid-tendon fibre state) are in
+  // the gradient. The Jacobian's worst entry here is a contact row of the
+  // skeletal residual at a deep penetration, where central differences of
+  // the stiff contact law err by ~1e-6 relative; the rigid-tendon dynamics
+  // are held to 1e-6 in GaitProblem.RigidTendonGaitNlpDerivativesAreExact.
+  EXPECT_LE(report.gradient.maxError, 1e-6) << report.describe();
+  EXPECT_LE(report.jacobian.maxError, 1e-5) << report.describe();
+  EXPECT_EQ(report.undeclaredCount, 0) << report.describe();
+}
+
+TEST(Goals, MetabolicEnergyEqualsTheElementSummedByHand) {
+  // At one node: L = (1 / (N m)) sum E_i^2 with E_i from the element itself.
+  const Loaded& b = biped();
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  s.objective = {std::make_shared<gait::MetabolicEnergyGoal>(1.0, 2.0)};
+  const gait::GaitProblem problem(b.model, b.geometry, s);
+  Eigen::VectorXd x = problem.coldStart().states.row(3).transpose();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(problem.numControls());
+  for (int i = 0; i < problem.dynamics().numMuscles(); ++i) {
+    x[problem.activationState(i)] = 0.05 + 0.02 * i;
+    u[problem.activationRateControl(i)] = 0.5 - 0.1 * (i % 7);
+  }
+  auto ws = problem.createWorkspace();
+  double L = 0.0;
+  predgait::ocp::NodeInput in;
+  in.x = x.data();
+  in.u = u.data();
+  predgait::ocp::NodeOutput out;
+  out.L = &L;
+  problem.evaluateNode(in, out, ws.get());
+  predgait::gait::MusculoskeletalDynamics::Data d(problem.dynamics());
+  double sum = 0.0;
+  const int n = b.model.numCoordinates();
+  for (int i = 0; i < problem.dynamics().numMuscles(); ++i) {
+    const auto& mu = problem.dynamics().muscles()[i];
+    Eigen::VectorXd qs(mu.coordinates.size()), vs(mu.coordinates.size());
+    for (size_t j = 0; j < mu.coordinates.size(); ++j) {
+      qs[j] = x[mu.coordinates[j]];
+      vs[j] = x[n + mu.coordinates[j]];
+    }
+    predgait::muscle::MtuGeometry g;
+    predgait::muscle::evaluateMtuGeometry(mu.polynomial, qs, vs, g);
+    const double a = x[problem.activationState(i)], adot = u[problem.activationRateControl(i)];
+    const double e = adot >= 0 ? a + mu.timeConstants.activation * adot : a + mu.timeConstants.deactivation * adot;
+    predgait::muscle::HillMtuInput hi{g.length, g.lengtheningSpeed, a, x[problem.tendonState(i)], 0.0};
+    predgait::muscle::MetabolicRateHill r;
+    predgait::muscle::metabolicRateHill(mu.hill, predgait::muscle::MetabolicParameters(), hi, e, r);
+    sum += r.total * r.total;
+  }
+  EXPECT_NEAR(L, sum / (problem.dynamics().numMuscles() * b.model.totalMass()), 1e-12 * std::abs(L));
+  EXPECT_GT(L, 0.0);
+}
+
+TEST(Goals, MetabolicEnergyRefusesTheSimpleModelAndUnknownMuscles) {
+  const Loaded& b = biped();
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  s.muscles.model = gait::MuscleModel::Simple;
+  s.objective = {std::make_shared<gait::MetabolicEnergyGoal>()};
+  EXPECT_THROW(gait::GaitProblem(b.model, b.geometry, s), predgait::Error);
+  auto goal = std::make_shared<gait::MetabolicEnergyGoal>();
+  goal->muscles["soleus_x"] = {0.5, 0.3e6};
+  s.muscles.model = gait::MuscleModel::Hill;
+  s.objective = {goal};
+  try {
+    gait::GaitProblem problem(b.model, b.geometry, s);
+    ADD_FAILURE() << "an unknown MTU was accepted";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("soleus_x"), std::string::npos) << e.what();
+  }
+}
 
 namespace {
 // The goals' values at one node of a problem, by evaluating the node.

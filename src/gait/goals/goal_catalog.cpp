@@ -5,6 +5,7 @@
 #include "goal_support.hpp"
 #include "predgait/gait/goals/coordinate_phase_goal.hpp"
 #include "predgait/gait/goals/effort_goals.hpp"
+#include "predgait/gait/goals/metabolic_energy_goal.hpp"
 
 namespace predgait::gait {
 
@@ -36,6 +37,30 @@ const std::vector<GoalKind>& goalCatalog() {
        [](const GoalFields& f) { return std::make_shared<MotorActivationGoal>(1.0, exponent(f, 2.0)); }},
       {"motor_excitation", {"exponent"},
        [](const GoalFields& f) { return std::make_shared<MotorExcitationGoal>(1.0, exponent(f, 2.0)); }},
+      {"metabolic_energy", {"exponent", "slow_twitch_fraction", "specific_tension", "muscles"},
+       [](const GoalFields& f) {
+         auto g = std::make_shared<MetabolicEnergyGoal>(1.0, exponent(f, 2.0));
+         g->defaults.slowTwitchFraction = f.number("slow_twitch_fraction", g->defaults.slowTwitchFraction);
+         g->defaults.specificTension = f.number("specific_tension", g->defaults.specificTension);
+         if (!(g->defaults.slowTwitchFraction >= 0.0 && g->defaults.slowTwitchFraction <= 1.0))
+           f.fail("slow_twitch_fraction", "must lie in [0, 1]");
+         if (!(g->defaults.specificTension > 0.0)) f.fail("specific_tension", "must be positive, Pa");
+         if (f.has("muscles"))
+           for (const auto& [name, values] : f.numberTable("muscles", {"slow_twitch_fraction", "specific_tension"})) {
+             MetabolicEnergyGoal::MuscleOverride o;
+             if (auto it = values.find("slow_twitch_fraction"); it != values.end()) {
+               if (!(it->second >= 0.0 && it->second <= 1.0))
+                 f.fail("muscles." + name + ".slow_twitch_fraction", "must lie in [0, 1]");
+               o.slowTwitchFraction = it->second;
+             }
+             if (auto it = values.find("specific_tension"); it != values.end()) {
+               if (!(it->second > 0.0)) f.fail("muscles." + name + ".specific_tension", "must be positive, Pa");
+               o.specificTension = it->second;
+             }
+             g->muscles[name] = o;
+           }
+         return g;
+       }},
       {"joint_acceleration", {}, [](const GoalFields&) { return std::make_shared<JointAccelerationGoal>(); }},
       {"slack", {}, [](const GoalFields&) { return std::make_shared<SlackControlGoal>(); }},
       {"passive_torque", {}, [](const GoalFields&) { return std::make_shared<PassiveTorqueGoal>(); }},

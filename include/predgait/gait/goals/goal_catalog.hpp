@@ -5,6 +5,7 @@
 // knows each kind's keys and builds the goal. Adding a goal kind: its
 // class (one header and one source file under goals/) and one entry in
 // goal_catalog.cpp.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ public:
   virtual BodyPoint bodyPoint(const std::string& key) const = 0;
   /// A list of {"link", "point", "weight"}, required.
   virtual std::vector<WeightedBodyPoint> weightedBodyPoints(const std::string& key) const = 0;
+  /// An object of objects of numbers, {"name": {"key": number, ...}, ...}
+  /// (per-muscle parameters); each inner key must be one of `allowed`.
+  virtual std::map<std::string, std::map<std::string, double>> numberTable(
+      const std::string& key, const std::vector<std::string>& allowed) const = 0;
   /// Every key of the entry must be one of these (else fail names it).
   virtual void allowOnly(const std::vector<std::string>& keys) const = 0;
   [[noreturn]] virtual void fail(const std::string& key, const std::string& message) const = 0;

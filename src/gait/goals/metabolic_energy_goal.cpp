@@ -1,0 +1,144 @@
+// metabolic_energy: (1 / (N m_body)) sum over MTUs of |E_i|^p, E_i the
+// Bhargava 2004 rate (smoothed), e recovered from a and da/dt.
+#include "predgait/gait/goals/metabolic_energy_goal.hpp"
+
+#include <algorithm>
+
+#include "goal_support.hpp"
+#include "predgait/gait/gait_problem.hpp"
+
+namespace predgait::gait {
+
+MetabolicEnergyGoal::MetabolicEnergyGoal(double weight, double exponent, DivideBy d)
+    : GoalOf("metabolic_energy", weight, d), exponent(exponent) {}
+
+std::string MetabolicEnergyGoal::formula() const {
+  return "(1 / (N m_body)) Σ_i |Ė_i|^p, Ė_i the Bhargava 2004 rate of MTU i (smoothed), W";
+}
+
+std::vector<GoalParameter> MetabolicEnergyGoal::parameters() const {
+  std::vector<GoalParameter> out = {goal_support::number("exponent", exponent),
+                                    goal_support::number("slow_twitch_fraction", defaults.slowTwitchFraction),
+                                    goal_support::number("specific_tension", defaults.specificTension)};
+  if (!muscles.empty()) {
+    std::string s = "{";
+    for (const auto& [name, o] : muscles) {
+      s += (s.size() > 1 ? ", " : "") + text::inQuotes(name) + ": {";
+      std::string fields;
+      if (o.slowTwitchFraction >= 0.0) fields += "\"slow_twitch_fraction\": " + text::formatNumber(o.slowTwitchFraction);
+      if (o.specificTension > 0.0)
+        fields += (fields.empty() ? "" : ", ") + std::string("\"specific_tension\": ") + text::formatNumber(o.specificTension);
+      s += fields + "}";
+    }
+    out.push_back({"muscles", s + "}"});
+  }
+  return out;
+}
+
+void MetabolicEnergyGoal::bind(const GaitProblem& problem) {
+  const std::string owner = "goal metabolic_energy";
+  goal_support::requireExponent(*this, exponent);
+  const MusculoskeletalDynamics& dyn = problem.dynamics();
+  auto checkFraction = [&](double f, const std::string& where) {
+    if (!(f >= 0.0 && f <= 1.0))
+      throw Error("gait problem: " + owner + ": " + where + " slow-twitch fraction " + text::formatNumber(f) +
+                  " (it must lie in [0, 1])");
+  };
+  checkFraction(defaults.slowTwitchFraction, "the default");
+  if (!(defaults.specificTension > 0.0))
+    throw Error("gait problem: " + owner + ": the default specific tension must be positive");
+  for (const auto& [name, o] : muscles) {
+    bool found = false;
+    for (const auto& mu : dyn.muscles()) found = found || mu.name == name;
+    if (!found)
+      throw Error("gait problem: " + owner + " sets parameters of MTU " + text::inQuotes(name) + ", which model " +
+                  problem.model().name() + " does not have");
+    if (o.slowTwitchFraction >= 0.0) checkFraction(o.slowTwitchFraction, "MTU " + name + "'s");
+  }
+  terms_.clear();
+  columns_.clear();
+  coordinates_.clear();
+  // The spanned coordinates first (q, then qdot), then each MTU's own columns.
+  for (int i = 0; i < dyn.numMuscles(); ++i)
+    for (int c : dyn.muscles()[i].coordinates)
+      if (std::find(coordinates_.begin(), coordinates_.end(), c) == coordinates_.end()) coordinates_.push_back(c);
+  std::sort(coordinates_.begin(), coordinates_.end());
+  for (int c : coordinates_) columns_.push_back(problem.nodeX(problem.qState(c)));
+  for (int c : coordinates_) columns_.push_back(problem.nodeX(problem.qdotState(c)));
+  auto slot = [&](int column) {
+    columns_.push_back(column);
+    return static_cast<int>(columns_.size()) - 1;
+  };
+  for (int i = 0; i < dyn.numMuscles(); ++i) {
+    const auto& mu = dyn.muscles()[i];
+    if (dyn.kind(i) == MusculoskeletalDynamics::MtuKind::Simple)
+      throw Error("gait problem: " + owner + " needs Hill-type MTUs (the simple model has no fibre state), and MTU " +
+                  mu.name + " uses the simple model");
+    Term t;
+    t.muscle = i;
+    t.compliant = dyn.kind(i) == MusculoskeletalDynamics::MtuKind::Compliant;
+    t.parameters = defaults;
+    if (auto it = muscles.find(mu.name); it != muscles.end()) {
+      if (it->second.slowTwitchFraction >= 0.0) t.parameters.slowTwitchFraction = it->second.slowTwitchFraction;
+      if (it->second.specificTension > 0.0) t.parameters.specificTension = it->second.specificTension;
+    }
+    for (int c : mu.coordinates)
+      t.qSlot.push_back(static_cast<int>(std::lower_bound(coordinates_.begin(), coordinates_.end(), c) -
+                                         coordinates_.begin()));
+    t.aSlot = slot(problem.nodeX(problem.activationState(i)));
+    t.rateSlot = slot(problem.nodeU(problem.activationRateControl(i)));
+    if (t.compliant) {
+      t.fSlot = slot(problem.nodeX(problem.tendonState(i)));
+      t.fRateSlot = slot(problem.nodeU(problem.tendonRateControl(i)));
+    }
+    terms_.push_back(std::move(t));
+  }
+  scale_ = terms_.empty() ? 1.0 : 1.0 / (static_cast<double>(terms_.size()) * problem.model().totalMass());
+}
+
+double MetabolicEnergyGoal::evaluate(const GaitNode& node, double* gradient) const {
+  const GaitProblem& problem = node.problem;
+  const MusculoskeletalDynamics::Data& d = node.dynamics;
+  const auto& muscles = problem.dynamics().muscles();
+  const int nq = static_cast<int>(coordinates_.size());
+  if (gradient) std::fill(gradient, gradient + columns_.size(), 0.0);
+  double sum = 0.0;
+  muscle::MetabolicRateHill rate;
+  for (const Term& t : terms_) {
+    const auto& mu = muscles[t.muscle];
+    const muscle::MtuGeometry& g = d.geometry[t.muscle];
+    const double a = node.x[problem.activationState(t.muscle)];
+    const auto e = muscle::excitationFromActivation(mu.timeConstants, a, node.u[problem.activationRateControl(t.muscle)]);
+    if (t.compliant) {
+      muscle::HillMtuInput in;
+      in.length = g.length;
+      in.lengtheningSpeed = g.lengtheningSpeed;
+      in.activation = a;
+      in.normTendonForce = node.x[problem.tendonState(t.muscle)];
+      in.normTendonForceRate = node.u[problem.tendonRateControl(t.muscle)];
+      muscle::metabolicRateHill(mu.hill, t.parameters, in, e.excitation, rate);
+    } else {
+      muscle::metabolicRateRigidTendon(mu.hill, t.parameters, g.length, g.lengtheningSpeed, a, e.excitation, rate);
+    }
+    const auto power = goal_support::power(rate.total, exponent);
+    sum += power.value;
+    if (!gradient) continue;
+    const double w = power.derivative * scale_;  // dL/dE_i
+    const auto& dE = rate.dTotal;
+    // l = l(q), v = grad l . qdot: dl/dq = -r, dv/dq = dSpeed_dq, dv/dqdot = -r.
+    for (size_t j = 0; j < t.qSlot.size(); ++j) {
+      gradient[t.qSlot[j]] += w * (-dE[muscle::kHillLength] * g.momentArms[j] +
+                                   dE[muscle::kHillLengtheningSpeed] * g.dSpeed_dq[j]);
+      gradient[nq + t.qSlot[j]] += w * (-dE[muscle::kHillLengtheningSpeed] * g.momentArms[j]);
+    }
+    gradient[t.aSlot] += w * (dE[muscle::kHillActivation] + rate.dTotal_dExcitation * e.dExcitation_dActivation);
+    gradient[t.rateSlot] += w * rate.dTotal_dExcitation * e.dExcitation_dActivationRate;
+    if (t.compliant) {
+      gradient[t.fSlot] += w * dE[muscle::kHillNormTendonForce];
+      gradient[t.fRateSlot] += w * dE[muscle::kHillNormTendonForceRate];
+    }
+  }
+  return sum * scale_;
+}
+
+}  // namespace predgait::gait
