@@ -54,3 +54,13 @@ add_test(NAME install.consumer_builds_against_installed_package
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES LABELS "install" TIMEOUT 900)
 endif()
+
+# `predgait check-derivatives` on problem files that compose goals: every
+# goal and constraint at once, and PredSim's 3D-walking objective.
+if(NOT PREDGAIT_ONLY)
+  foreach(problem every_goal predsim_style)
+    add_test(NAME gait.cli_check_derivatives_${problem}
+      COMMAND predgait_cli check-derivatives ${CMAKE_CURRENT_SOURCE_DIR}/data/problems/${problem}_biped3d.json)
+    set_tests_properties(gait.cli_check_derivatives_${problem} PROPERTIES LABELS "gait" TIMEOUT 300)
+  endforeach()
+endif()

@@ -1,5 +1,6 @@
 // predgait solve PROBLEM_FILE --out DIR: one predictive gait simulation from
-// a problem file (docs/problem-file.md). Exit 0 converged, 1 not converged
+// a problem file (docs/problem-file.md); with --print-problem, the goals and
+// path constraints it states (or the defaults), without solving. Exit 0 converged, 1 not converged
 // (the last iterate is still written, with converged: false), 2 bad usage.
 // predgait check-derivatives PROBLEM_FILE: the derivative checker on the
 // full gait NLP of the problem at its initial guess.
@@ -7,17 +8,25 @@
 
 #include "commands.hpp"
 #include "predgait/gait/gait_study.hpp"
+#include "predgait/gait/goals/goal_catalog.hpp"
 
 namespace predgait::cli {
 
 int runSolve(const Args& given) {
   Args args = given;
+  const bool printProblem = takeFlag(args, "--print-problem");
   const auto out = takeOption(args, "--out");
-  if (args.size() != 1 || !out) {
-    std::cerr << "usage: predgait solve PROBLEM_FILE --out DIR\n";
+  if (args.size() != 1 || (!out && !printProblem)) {
+    std::cerr << "usage: predgait solve PROBLEM_FILE --out DIR\n"
+                 "       predgait solve PROBLEM_FILE --print-problem   (the objective and path constraints, as JSON)\n";
     return 2;
   }
   const gait::GaitStudy study = gait::readGaitStudyFile(args[0]);
+  if (printProblem) {
+    // The composition the solve would use, defaults filled in, in problem-file form.
+    std::cout << gait::compositionJson(study.problem.objective, study.problem.pathConstraints);
+    return 0;
+  }
   const gait::GaitSolution s = gait::runGaitStudy(study, *out, std::cerr);
   std::cout << (s.solve.converged ? "converged" : "did not converge") << " (" << s.solve.status << "): "
             << s.solve.iterations << " iterations, " << s.solve.solveSeconds << " s; results in " << *out << "\n";

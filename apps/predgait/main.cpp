@@ -73,7 +73,7 @@ const char* kUsage =
     "  convert IN.osim OUT.urdf [--ignore NAME ...]\n"
     "                        write an OpenSim model as a predgait model file, leaving out\n"
     "                        the named components (docs/opensim-import.md)\n"
-    "  solve PROBLEM_FILE --out DIR\n"
+    "  solve PROBLEM_FILE --out DIR   (--print-problem: the goals and constraints, without solving)\n"
     "                        predict a gait (docs/problem-file.md); writes summary.json, .sto/.mot, CSV, SVG\n"
     "  check-derivatives PROBLEM_FILE [--tolerance X]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"

@@ -1,4 +1,5 @@
 #include "predgait/gait/gait_output.hpp"
+#include "predgait/gait/goals/goal_catalog.hpp"
 
 #include <filesystem>
 
@@ -167,6 +168,13 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   nlohmann::json terms = nlohmann::json::object();
   for (const auto& [name, value] : s.objectiveTerms) terms[name] = value;
   j["objective_terms"] = terms;
+  {
+    // The composition solved, in problem-file form, so a result says what it optimised.
+    const nlohmann::json c = nlohmann::json::parse(
+        compositionJson(problem.settings().objective, problem.settings().pathConstraints));
+    j["goals"] = c.at("objective");
+    j["path_constraints"] = c.at("path_constraints");
+  }
   const GaitMetrics& m = s.metrics;
   j["target_speed"] = s.targetSpeed;
   j["speed"] = m.speed;

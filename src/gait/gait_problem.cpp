@@ -152,8 +152,12 @@ void GaitProblem::declareVariables() {
     ocp::Bounds b(c.lower, c.upper);
     if (auto it = settings_.coordinateBounds.find(c.name); it != settings_.coordinateBounds.end()) b = it->second;
     if (j == forward_) {
-      // The forward translation starts at 0 and travels v T.
-      b = ocp::Bounds(-0.5 * vmax - 0.1, 1.5 * vmax + 0.1);
+      // The forward translation starts at 0 and travels v T; bounds given
+      // for it (OpenSim Moco's problems bound pelvis_tx) are kept.
+      if (!settings_.coordinateBounds.count(c.name)) b = ocp::Bounds(-0.5 * vmax - 0.1, 1.5 * vmax + 0.1);
+      if (!(b.lower <= 0.0 && b.upper > 0.0))
+        throw Error("gait problem: the forward coordinate \"" + c.name + "\" starts at 0, so its bounds must hold 0 "
+                    "and reach forward");
       addState(c.name, b, ocp::Bounds::fixed(0.0), b);
     } else {
       addState(c.name, b);

@@ -1,5 +1,6 @@
 #include "predgait/gait/gait_study.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -79,7 +80,8 @@ public:
   }
 
   // A path in the file: relative to the file's folder, else a shipped model.
-  std::string resolve(const std::string& p, bool shipped) const {
+  std::string resolve(const std::string& given, bool shipped, const std::string& key) const {
+    const std::string p = expandVariables(given, key);
     if (p.empty() || fs::path(p).is_absolute()) return p;
     const fs::path local = fs::path(file_).parent_path() / p;
     std::error_code ec;
@@ -88,6 +90,27 @@ public:
   }
 
   const json& root() const { return root_; }
+
+  // ${NAME} in a path: the environment variable NAME (so a shared problem
+  // file can name data that lives elsewhere on each machine, e.g.
+  // ${PREDGAIT_REFERENCE_DATA}); an unset variable is an error.
+  std::string expandVariables(const std::string& p, const std::string& key) const {
+    std::string out;
+    for (size_t i = 0; i < p.size();) {
+      if (p.compare(i, 2, "${") != 0) {
+        out += p[i++];
+        continue;
+      }
+      const size_t end = p.find('}', i);
+      if (end == std::string::npos) fail(key, "an unclosed ${ in " + p);
+      const std::string name = p.substr(i + 2, end - i - 2);
+      const char* value = name.empty() ? nullptr : std::getenv(name.c_str());
+      if (!value || !*value) fail(key, "names the environment variable " + name + ", which is not set");
+      out += value;
+      i = end + 1;
+    }
+    return out;
+  }
 
 private:
   std::string file_;
@@ -176,7 +199,7 @@ GaitStudy readGaitStudyFile(const std::string& path) {
                "progress_interval", "ipopt", "geometry", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
-  s.modelFile = r.resolve(r.text(j, "model", "model", ""), true);
+  s.modelFile = r.resolve(r.text(j, "model", "model", ""), true, "model");
   if (!j.contains("speed")) r.fail("speed", "missing: the target average speed, m/s");
   s.problem.targetSpeed = r.number(j, "speed", "speed", 0.0);
   if (!(s.problem.targetSpeed > 0.0)) r.fail("speed", "must be positive");
@@ -248,7 +271,7 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   }
   const std::string guess = r.text(j, "initial_guess", "initial_guess", "cold");
   if (guess != "cold") {
-    s.initialGuess = r.resolve(guess, false);
+    s.initialGuess = r.resolve(guess, false, "initial_guess");
     std::error_code ec;
     if (!fs::is_regular_file(s.initialGuess, ec))
       r.fail("initial_guess", "cannot read the guess file " + s.initialGuess);

@@ -72,6 +72,33 @@ TEST(ActivationDynamics, PartialsMatchCentralDifferences) {
   }
 }
 
+TEST(ActivationDynamics, SmoothExcitationHasExactPartialsAndStaysNearTheExactRecovery) {
+  const pm::ActivationTimeConstants tau{0.015, 0.06};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd x(2);
+    // Half the draws near da/dt = 0, where the blend acts.
+    x << u(rng), (2 * u(rng) - 1) * (i % 2 ? 40.0 : 0.05);
+    const auto e = pm::smoothExcitationFromActivation(tau, x[0], x[1]);
+    Eigen::MatrixXd exact(1, 2);
+    exact << e.dExcitation_dActivation, e.dExcitation_dActivationRate;
+    const auto cmp = nd::checkJacobian(
+        [&](const Eigen::VectorXd& y) {
+          return Eigen::Matrix<double, 1, 1>(pm::smoothExcitationFromActivation(tau, y[0], y[1]).excitation).eval();
+        },
+        x, exact, 1.0, kStep);
+    ASSERT_LE(cmp.maxError, 1e-6) << cmp.describe();
+    worst = std::max(worst, std::abs(e.excitation - pm::excitationFromActivation(tau, x[0], x[1]).excitation));
+  }
+  // The documented bound 0.15 |tau_d - tau_a| / b, and a blend that acts.
+  EXPECT_LE(worst, 0.15 * 0.045 / pm::kExcitationBlendSharpness);
+  EXPECT_GT(worst, 1e-6);
+  // At da/dt = 0 the slope is the mean time constant.
+  EXPECT_NEAR(pm::smoothExcitationFromActivation(tau, 0.3, 0.0).dExcitation_dActivationRate, 0.0375, 1e-15);
+}
+
 TEST(SimpleMtu, ZeroStiffnessGivesExactlyFmaxTimesActivation) {
   pm::SimpleMtuParameters p{2.15 * 0.545 * 9.80665, 0.1, 0.0, 50.0};
   pm::SimpleMtuOutput out;

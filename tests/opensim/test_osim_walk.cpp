@@ -62,3 +62,32 @@ TEST(Osim2dGait, WalksWithKneeCentresThatFollowTheKneeAngle) {
   EXPECT_LT(s.metrics.dutyFactor, 0.95);
   std::filesystem::remove_all(out);
 }
+
+TEST(Osim2dGait, MocosPredictionProblemFileConvergesFromAColdStart) {
+  // examples/problems/moco_2d_walk.json states Moco's example2DWalking
+  // prediction (excitations cubed, weight 10 per distance, Moco's bounds);
+  // here on a coarse mesh of 10 intervals (the file's 50 take ~2 min).
+  const std::string reference = predgait::referenceDataDir();
+  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
+  // The file names the model through ${PREDGAIT_REFERENCE_DATA}.
+  ::setenv("PREDGAIT_REFERENCE_DATA", reference.c_str(), 0);
+  predgait::gait::GaitStudy study =
+      predgait::gait::readGaitStudyFile(std::string(PREDGAIT_SOURCE_DIR) + "/examples/problems/moco_2d_walk.json");
+  EXPECT_EQ(study.meshIntervals, 50);
+  ASSERT_EQ(study.problem.objective.size(), 2u);
+  EXPECT_EQ(study.problem.objective[0]->kind(), "muscle_excitation");
+  EXPECT_EQ(study.problem.objective[1]->kind(), "motor_excitation");
+  study.meshIntervals = 10;
+  study.progressInterval = 0;
+  const auto out = std::filesystem::temp_directory_path() / ("predgait_moco2d_" + std::to_string(::getpid()));
+  std::ostringstream log;
+  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, out.string(), log);
+  ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
+  EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
+  EXPECT_GE(s.halfCycleDuration, 0.4 - 1e-9);
+  EXPECT_LE(s.halfCycleDuration, 0.6 + 1e-9);
+  EXPECT_GT(s.metrics.dutyFactor, 0.5);  // a walk
+  EXPECT_LT(s.metrics.dutyFactor, 0.8);
+  ASSERT_EQ(s.objectiveTerms.size(), 2u);
+  std::filesystem::remove_all(out);
+}

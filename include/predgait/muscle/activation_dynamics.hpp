@@ -40,4 +40,15 @@ struct RecoveredExcitation {
 RecoveredExcitation excitationFromActivation(const ActivationTimeConstants& tau, double activation,
                                              double activationRate);
 
+/// The same with the two time constants blended smoothly across da/dt = 0,
+///   e = a + tau(da/dt) da/dt,  tau(r) = tau_d + (tau_a - tau_d) (1 + tanh(b r)) / 2,
+/// for objective terms: the recovery above has a kink at da/dt = 0 (where
+/// the cold start sits), which central differences and Ipopt's
+/// quasi-Newton steps see as a jump in the gradient. It differs from the
+/// exact recovery by at most 0.15 |tau_d - tau_a| / b (7e-5 for De Groote's
+/// 15/60 ms and b = 100 s), only where |da/dt| < a few / b.
+inline constexpr double kExcitationBlendSharpness = 100.0;  ///< b, s
+RecoveredExcitation smoothExcitationFromActivation(const ActivationTimeConstants& tau, double activation,
+                                                   double activationRate, double b = kExcitationBlendSharpness);
+
 }  // namespace predgait::muscle

@@ -95,7 +95,7 @@ const std::vector<ConstraintKind>& constraintCatalog() {
          return std::make_shared<FootSeparationConstraint>(f.bodyPoint("right"), f.bodyPoint("left"),
                                                            f.number("minimum", 0.0));
        }},
-      {"point_distance", {"a", "b", "minimum", "directions"},
+      {"point_distance", {"a", "b", "minimum", "maximum", "directions"},
        [](const GoalFields& f) {
          if (!f.has("minimum")) f.fail("minimum", "missing: the least distance, m");
          const double minimum = f.number("minimum", 0.0);
@@ -103,7 +103,12 @@ const std::vector<ConstraintKind>& constraintCatalog() {
          const std::string directions = f.text("directions", "xz");
          if (directions.empty() || directions.find_first_not_of("xyz") != std::string::npos)
            f.fail("directions", "must be a subset of \"xyz\" (e.g. \"xz\", the ground plane)");
-         return std::make_shared<PointDistanceConstraint>(f.bodyPoint("a"), f.bodyPoint("b"), minimum, directions);
+         auto c = std::make_shared<PointDistanceConstraint>(f.bodyPoint("a"), f.bodyPoint("b"), minimum, directions);
+         if (f.has("maximum")) {
+           c->maximum = f.number("maximum", 0.0);
+           if (!(c->maximum > minimum)) f.fail("maximum", "must exceed the minimum");
+         }
+         return c;
        }},
   };
   return kinds;
@@ -170,17 +175,17 @@ std::string compositionJson(const GoalList& objective, const PathConstraintList&
   std::string s = "{\n  \"objective\": [";
   for (size_t i = 0; i < objective.size(); ++i) {
     const Goal& g = *objective[i];
-    s += std::string(i ? "," : "") + "\n    {\"goal\": " + text::inQuotes(g.kind()) +
-         ", \"weight\": " + text::formatNumber(g.weight) + ", \"divide_by\": " + text::inQuotes(toString(g.divideBy));
-    for (const GoalParameter& p : g.parameters()) s += ", " + text::inQuotes(p.key) + ": " + p.json;
+    s += std::string(i ? "," : "") + "\n    {\"goal\": " + goal_support::jsonString(g.kind()) +
+         ", \"weight\": " + text::formatNumber(g.weight) + ", \"divide_by\": " + goal_support::jsonString(toString(g.divideBy));
+    for (const GoalParameter& p : g.parameters()) s += ", " + goal_support::jsonString(p.key) + ": " + p.json;
     s += "}";
   }
   s += objective.empty() ? "],\n" : "\n  ],\n";
   s += "  \"path_constraints\": [";
   for (size_t i = 0; i < constraints.size(); ++i) {
     const PathConstraint& c = *constraints[i];
-    s += std::string(i ? "," : "") + "\n    {\"constraint\": " + text::inQuotes(c.kind());
-    for (const GoalParameter& p : c.parameters()) s += ", " + text::inQuotes(p.key) + ": " + p.json;
+    s += std::string(i ? "," : "") + "\n    {\"constraint\": " + goal_support::jsonString(c.kind());
+    for (const GoalParameter& p : c.parameters()) s += ", " + goal_support::jsonString(p.key) + ": " + p.json;
     s += "}";
   }
   s += constraints.empty() ? "]\n}\n" : "\n  ]\n}\n";

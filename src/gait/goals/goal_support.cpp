@@ -1,12 +1,31 @@
 #include "goal_support.hpp"
 
+#include <cstdio>
+
 #include "predgait/gait/gait_problem.hpp"
 #include "predgait/multibody/stations.hpp"
 
 namespace predgait::gait::goal_support {
 
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned char>(c));
+      out += buffer;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 std::string bodyPointJson(const BodyPoint& p) {
-  return "{\"link\": " + text::inQuotes(p.link) + ", \"point\": [" + text::formatNumber(p.point.x()) + ", " +
+  return "{\"link\": " + jsonString(p.link) + ", \"point\": [" + text::formatNumber(p.point.x()) + ", " +
          text::formatNumber(p.point.y()) + ", " + text::formatNumber(p.point.z()) + "]}";
 }
 

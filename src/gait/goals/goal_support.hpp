@@ -29,8 +29,11 @@ inline void requireExponent(const Goal& goal, double p) {
                 " (it must be positive)");
 }
 
+/// A JSON string literal of s (quotes, backslashes and control characters escaped).
+std::string jsonString(const std::string& s);
+
 inline GoalParameter number(const std::string& key, double v) { return {key, text::formatNumber(v)}; }
-inline GoalParameter quoted(const std::string& key, const std::string& v) { return {key, text::inQuotes(v)}; }
+inline GoalParameter quoted(const std::string& key, const std::string& v) { return {key, jsonString(v)}; }
 /// {"link": ..., "point": [x, y, z]} as JSON text.
 std::string bodyPointJson(const BodyPoint& p);
 

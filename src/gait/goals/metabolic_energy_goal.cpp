@@ -23,7 +23,7 @@ std::vector<GoalParameter> MetabolicEnergyGoal::parameters() const {
   if (!muscles.empty()) {
     std::string s = "{";
     for (const auto& [name, o] : muscles) {
-      s += (s.size() > 1 ? ", " : "") + text::inQuotes(name) + ": {";
+      s += (s.size() > 1 ? ", " : "") + goal_support::jsonString(name) + ": {";
       std::string fields;
       if (o.slowTwitchFraction >= 0.0) fields += "\"slow_twitch_fraction\": " + text::formatNumber(o.slowTwitchFraction);
       if (o.specificTension > 0.0)
@@ -108,7 +108,7 @@ double MetabolicEnergyGoal::evaluate(const GaitNode& node, double* gradient) con
     const auto& mu = muscles[t.muscle];
     const muscle::MtuGeometry& g = d.geometry[t.muscle];
     const double a = node.x[problem.activationState(t.muscle)];
-    const auto e = muscle::excitationFromActivation(mu.timeConstants, a, node.u[problem.activationRateControl(t.muscle)]);
+    const auto e = muscle::smoothExcitationFromActivation(mu.timeConstants, a, node.u[problem.activationRateControl(t.muscle)]);
     if (t.compliant) {
       muscle::HillMtuInput in;
       in.length = g.length;

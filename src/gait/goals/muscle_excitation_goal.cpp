@@ -34,7 +34,7 @@ double MuscleExcitationGoal::evaluate(const GaitNode& node, double* gradient) co
   double sum = 0.0;
   for (int i = 0; i < m; ++i) {
     const int ca = columns_[2 * i], cr = columns_[2 * i + 1];
-    const auto e = muscle::excitationFromActivation(tau_[i], node.x[ca], node.u[cr - node.problem.numStates()]);
+    const auto e = muscle::smoothExcitationFromActivation(tau_[i], node.x[ca], node.u[cr - node.problem.numStates()]);
     const auto t = goal_support::power(e.excitation, exponent);
     sum += t.value;
     if (gradient) {

@@ -13,14 +13,16 @@ PointDistanceConstraint::PointDistanceConstraint(BodyPoint a, BodyPoint b, doubl
       directions(std::move(directions)) {}
 
 std::string PointDistanceConstraint::formula() const {
-  return "Σ over the ground axes in directions of (p_a - p_b)_i² >= minimum², m²";
+  return "minimum² <= Σ over the ground axes in directions of (p_a - p_b)_i² <= maximum², m²";
 }
 
 std::vector<GoalParameter> PointDistanceConstraint::parameters() const {
-  return {{"a", goal_support::bodyPointJson(a)},
+  std::vector<GoalParameter> out = {{"a", goal_support::bodyPointJson(a)},
           {"b", goal_support::bodyPointJson(b)},
           goal_support::quoted("directions", directions),
           goal_support::number("minimum", minimum)};
+  if (std::isfinite(maximum)) out.push_back(goal_support::number("maximum", maximum));
+  return out;
 }
 
 void PointDistanceConstraint::bind(const GaitProblem& problem) {
@@ -38,7 +40,10 @@ void PointDistanceConstraint::bind(const GaitProblem& problem) {
   if (axes_.empty()) throw Error("gait problem: " + owner + " has no directions");
   a_ = goal_support::station(problem, a, owner);
   b_ = goal_support::station(problem, b, owner);
-  rows_ = {{"point distance " + a.link + "-" + b.link, ocp::Bounds(minimum * minimum, ocp::kInfinity),
+  if (!(maximum > minimum))
+    throw Error("gait problem: " + owner + " has maximum " + text::formatNumber(maximum) + " (it must exceed the minimum)");
+  rows_ = {{"point distance " + a.link + "-" + b.link,
+            ocp::Bounds(minimum * minimum, std::isfinite(maximum) ? maximum * maximum : ocp::kInfinity),
             minimum * minimum}};
   pattern_.clear();
   coordinates_ = goal_support::coordinatesMoving(problem, {a_, b_}, false);

@@ -48,7 +48,8 @@ private:
 };
 
 /// Two points kept apart in the ground's horizontal plane (or any subset of
-/// its axes): Σ_{i in directions} (p_a - p_b)_i² >= minimum² at every node,
+/// its axes): minimum² <= Σ_{i in directions} (p_a - p_b)_i² <= maximum² at
+/// every node (maximum infinite by default),
 /// as PredSim keeps feet, tibiae and hands from clipping. directions is a
 /// subset of "xyz" (default "xz", the ground plane).
 class PointDistanceConstraint final : public PathConstraintOf<PointDistanceConstraint> {
@@ -61,6 +62,7 @@ public:
   BodyPoint a, b;
   double minimum;  ///< m
   std::string directions;
+  double maximum = ocp::kInfinity;  ///< m
 
 private:
   multibody::Station a_, b_;
