@@ -21,35 +21,89 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/predgaitDependencies.cmake)
 
 # ---------------------------------------------------------------- library
-# Every concept lives in one folder under include/predgait/ and src/; the
-# library is whatever those folders hold.
+# Every concept lives in one folder under include/predgait/ and src/ and is
+# its own shared library, predgait_<concept>, linked only to the concepts
+# below it (the table below, data flowing down the list). Shared libraries
+# are linked with --no-undefined, so a call into a concept that is not
+# listed among a concept's dependencies (a cycle, a layer skipped upwards)
+# fails the build. predgait::predgait is all of them.
 # Developers working on one part may set PREDGAIT_ONLY to a list of concept
-# folders (e.g. "core;numdiff;ocp"): only those are compiled, with their test
-# folders, and the command line, examples and benchmarks are left out.
-set(PREDGAIT_ONLY "" CACHE STRING "Developer option: build only these src/ folders (empty: all)")
+# folders (e.g. "core;numdiff;solver;ocp"): only those are built, with their
+# test folders; the command line, examples and benchmarks are left out.
+set(PREDGAIT_ONLY "" CACHE STRING "Developer option: build only these concepts (empty: all)")
 if(PREDGAIT_ONLY)
-  set(PREDGAIT_SOURCES "")
-  foreach(part ${PREDGAIT_ONLY})
-    file(GLOB_RECURSE part_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${part}/*.cpp)
-    list(APPEND PREDGAIT_SOURCES ${part_sources})
-  endforeach()
   set(PREDGAIT_BUILD_EXAMPLES OFF)
   set(PREDGAIT_BUILD_BENCH OFF)
-else()
-  file(GLOB_RECURSE PREDGAIT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 endif()
-file(GLOB_RECURSE PREDGAIT_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/predgait/*.hpp)
-add_library(predgait SHARED ${PREDGAIT_SOURCES} ${PREDGAIT_HEADERS})
+
+set(PREDGAIT_CONCEPTS "")
+# predgait_concept(NAME DEPENDS concepts... [PUBLIC targets...] [PRIVATE targets...])
+function(predgait_concept name)
+  cmake_parse_arguments(C "" "" "DEPENDS;PUBLIC;PRIVATE" ${ARGN})
+  if(PREDGAIT_ONLY AND NOT name IN_LIST PREDGAIT_ONLY)
+    return()
+  endif()
+  foreach(dep ${C_DEPENDS})
+    if(NOT TARGET predgait_${dep})
+      message(FATAL_ERROR "PREDGAIT_ONLY: concept ${name} needs ${dep}; add it to the list")
+    endif()
+  endforeach()
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/predgait/${name}/*.hpp
+       ${PROJECT_SOURCE_DIR}/src/${name}/*.hpp)
+  add_library(predgait_${name} SHARED ${sources} ${headers})
+  add_library(predgait::${name} ALIAS predgait_${name})
+  target_include_directories(predgait_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set(deps "")
+  foreach(dep ${C_DEPENDS})
+    list(APPEND deps predgait_${dep})
+  endforeach()
+  target_link_libraries(predgait_${name} PUBLIC ${deps} Eigen3::Eigen ${C_PUBLIC} PRIVATE ${C_PRIVATE})
+  target_link_options(predgait_${name} PRIVATE -Wl,--no-undefined)
+  target_compile_options(predgait_${name} PRIVATE -Wall -Wextra)
+  set_target_properties(predgait_${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  set(PREDGAIT_CONCEPTS ${PREDGAIT_CONCEPTS} predgait_${name} PARENT_SCOPE)
+endfunction()
+
+predgait_concept(core PUBLIC Threads::Threads PRIVATE tinyxml2::tinyxml2)
+predgait_concept(numdiff DEPENDS core)
+predgait_concept(multibody DEPENDS core)
+predgait_concept(muscle DEPENDS core)
+predgait_concept(actuator DEPENDS core)
+predgait_concept(contact DEPENDS core)
+predgait_concept(solver DEPENDS core numdiff PUBLIC predgait_ipopt)
+predgait_concept(ocp DEPENDS core solver)
+predgait_concept(model DEPENDS core multibody muscle actuator contact
+  PUBLIC SimTKsimbody SimTKmath SimTKcommon
+  PRIVATE $<BUILD_INTERFACE:predgait_urdfdom> tinyxml2::tinyxml2)
+predgait_concept(geometry DEPENDS core numdiff multibody muscle model)
+predgait_concept(opensim DEPENDS core multibody muscle model PRIVATE tinyxml2::tinyxml2)
+predgait_concept(io DEPENDS core model)
+predgait_concept(simulation DEPENDS core multibody contact model io)
+predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry solver ocp io
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+add_library(predgait INTERFACE)
 add_library(predgait::predgait ALIAS predgait)
-target_include_directories(predgait PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(predgait
-  PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon predgait_ipopt Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:predgait_urdfdom> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> tinyxml2::tinyxml2)
-target_compile_options(predgait PRIVATE -Wall -Wextra)
-set_target_properties(predgait PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(predgait INTERFACE ${PREDGAIT_CONCEPTS})
+
+# predgait's own development support (not installed): the reference-data
+# folder, the example programs' command line, the synthetic test problem.
+set(support_sources ${PROJECT_SOURCE_DIR}/support/predgait_support/reference_data.cpp)
+if(TARGET predgait_ocp)
+  list(APPEND support_sources ${PROJECT_SOURCE_DIR}/support/predgait_support/synthetic_gait_problem.cpp)
+endif()
+if(TARGET predgait_gait)
+  list(APPEND support_sources ${PROJECT_SOURCE_DIR}/support/predgait_support/study_command.cpp)
+endif()
+add_library(predgait_support STATIC ${support_sources})
+target_include_directories(predgait_support PUBLIC ${PROJECT_SOURCE_DIR}/support)
+target_link_libraries(predgait_support PUBLIC predgait)
+target_compile_definitions(predgait_support PRIVATE PREDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(predgait_support PRIVATE -Wall -Wextra)
 
 # Where the shipped models are found: the build tree first, then the install.
 set(PREDGAIT_SOURCE_MODEL_DIR "${PROJECT_SOURCE_DIR}/models")
@@ -67,7 +121,7 @@ if(NOT PREDGAIT_ONLY)
 endif()
 
 # ---------------------------------------------------------------- install
-install(TARGETS predgait predgait_ipopt EXPORT predgaitTargets
+install(TARGETS predgait ${PREDGAIT_CONCEPTS} predgait_ipopt EXPORT predgaitTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,7 +8,7 @@ foreach(src ${bench_sources})
   # tests/support: the test models benchmarks share with the tests (e.g. the
   # biped with coupled knee axes).
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/tests/support)
-  target_link_libraries(${name} PRIVATE predgait benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE predgait predgait_support benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE PREDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endforeach()

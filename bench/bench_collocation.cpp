@@ -19,7 +19,7 @@
 #include <memory>
 #include <string>
 
-#include "predgait/ocp/synthetic_gait_problem.hpp"
+#include "predgait_support/synthetic_gait_problem.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
 #include "predgait/solver/ipopt_solver.hpp"

@@ -1,6 +1,6 @@
 // biped3d_run: the shipped 3D test biped running at 3.0 m/s from the cold
 // start (the same problem as biped3d_walk except the speed).
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
   predgait::gait::StudyCommand c;

@@ -1,6 +1,6 @@
 // biped3d_walk: the shipped 3D test biped (18 coordinates) walking at 1.2 m/s
 // from the cold start.
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
   predgait::gait::StudyCommand c;

@@ -7,7 +7,8 @@
 // in $PREDGAIT_REFERENCE_DATA/opensim-2d-gait/ (default ../shared/reference).
 #include <iostream>
 
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
+#include "predgait_support/reference_data.hpp"
 #include "predgait/model/model_locator.hpp"
 
 int main(int argc, char** argv) {

@@ -1,7 +1,7 @@
 // planar_walker_walk: the shipped planar walker (9 coordinates, 18 Hill-type
 // MTUs, 4 contact spheres) walking at 1.2 m/s from the cold start: half
 // gait cycle, left-right symmetric, effort per distance.
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
   predgait::gait::StudyCommand c;

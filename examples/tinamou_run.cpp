@@ -1,7 +1,7 @@
 // tinamou_run: the elegant crested tinamou (Eudromia elegans) running at
 // 2.62 m/s (Bishop et al. 2021's running speed) from a cold start, with
 // Hill-type MTUs on 50 mesh intervals of the half cycle.
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
   predgait::gait::StudyCommand c;

@@ -1,7 +1,7 @@
 // tinamou_run_simple: tinamou_run with the seed study's simple MTU model,
 // F = F_max (a + P), P = (0.5 + 0.5 tanh(50 (l* - 1))) (l* - 1) k_MTU, with
 // k_MTU = 2 and F_max = 2.15 body weights for every MTU.
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
   predgait::gait::StudyCommand c;

@@ -1,6 +1,6 @@
 // tinamou_walk: the tinamou walking at 0.39 m/s (Bishop et al. 2021's walking
 // speed): the same problem as tinamou_run except the speed.
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
   predgait::gait::StudyCommand c;

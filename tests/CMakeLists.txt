@@ -12,7 +12,7 @@ target_compile_definitions(predgait_test_support INTERFACE
   PREDGAIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PREDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Tests that read model files independently of predgait (e.g. OpenSim files) use tinyxml2.
-target_link_libraries(predgait_test_support INTERFACE predgait GTest::gtest GTest::gtest_main tinyxml2::tinyxml2)
+target_link_libraries(predgait_test_support INTERFACE predgait predgait_support GTest::gtest GTest::gtest_main tinyxml2::tinyxml2)
 
 function(predgait_add_test_folder topic)
   file(GLOB fast CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${topic}/test_*.cpp)

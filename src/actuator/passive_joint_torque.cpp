@@ -2,24 +2,8 @@
 
 #include <cmath>
 
-#include "predgait/model/model_spec.hpp"
 
 namespace predgait::actuator {
-
-PassiveJointTorqueParameters PassiveJointTorqueParameters::fromSpec(const CoordinateSpec& spec) {
-  PassiveJointTorqueParameters p;
-  p.damping = spec.damping;
-  if (spec.limitTorque) {
-    const LimitTorqueSpec& l = *spec.limitTorque;
-    p.lowerAngle = l.lowerAngle;
-    p.upperAngle = l.upperAngle;
-    p.lowerGain = l.lowerGain;
-    p.lowerRate = l.lowerRate;
-    p.upperGain = l.upperGain;
-    p.upperRate = l.upperRate;
-  }
-  return p;
-}
 
 void evaluatePassiveJointTorque(const PassiveJointTorqueParameters& p, double q, double qdot,
                                 PassiveJointTorqueOutput& out) {

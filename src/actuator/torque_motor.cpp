@@ -1,12 +1,7 @@
 #include "predgait/actuator/torque_motor.hpp"
 
-#include "predgait/model/model_spec.hpp"
 
 namespace predgait::actuator {
-
-TorqueMotorParameters TorqueMotorParameters::fromSpec(const MotorSpec& spec) {
-  return {spec.optimalTorque, spec.timeConstant};
-}
 
 void evaluateTorqueMotor(const TorqueMotorParameters& p, double a, double adot, double e,
                          TorqueMotorOutput& out) {

@@ -3,26 +3,8 @@
 #include <cmath>
 
 #include "predgait/core/error.hpp"
-#include "predgait/model/model_spec.hpp"
 
 namespace predgait::contact {
-
-SmoothSphereContactParameters SmoothSphereContactParameters::fromSpec(const ContactSpec& s,
-                                                                      const GroundPlaneSpec& ground) {
-  SmoothSphereContactParameters p;
-  p.radius = s.radius;
-  p.stiffness = s.stiffness;
-  p.dissipation = s.dissipation;
-  p.staticFriction = s.staticFriction;
-  p.dynamicFriction = s.dynamicFriction;
-  p.viscousFriction = s.viscousFriction;
-  p.transitionVelocity = s.transitionVelocity;
-  p.constantContactForce = s.constantContactForce;
-  p.hertzSmoothing = s.hertzSmoothing;
-  p.huntCrossleySmoothing = s.huntCrossleySmoothing;
-  p.groundHeight = ground.height;
-  return p;
-}
 
 void evaluateSmoothSphereContact(const SmoothSphereContactParameters& p, const SmoothSphereContactInput& in,
                                  SmoothSphereContactOutput& out) {

@@ -1,4 +1,5 @@
 #include "predgait/gait/musculoskeletal_dynamics.hpp"
+#include "predgait/model/force_element_parameters.hpp"
 
 #include "predgait/core/error.hpp"
 #include "predgait/multibody/inverse_dynamics_derivatives.hpp"
@@ -54,14 +55,14 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(const Model& model, const geome
     mu.name = ms.name;
     mu.coordinates = g.coordinates;
     mu.polynomial = g.fit.polynomial;
-    mu.hill = muscle::HillMtuParameters::fromSpec(ms);
+    mu.hill = hillMtuParameters(ms);
     // The seed study's rest length: every spanned coordinate mid-range.
     Eigen::VectorXd mid(mu.coordinates.size());
     for (size_t j = 0; j < mu.coordinates.size(); ++j) {
       const Coordinate& c = model.coordinate(mu.coordinates[j]);
       mid[j] = 0.5 * (c.lower + c.upper);
     }
-    mu.simple = muscle::SimpleMtuParameters::fromSpec(ms, mu.polynomial.value(mid), settings.simplePassiveStiffness);
+    mu.simple = simpleMtuParameters(ms, mu.polynomial.value(mid), settings.simplePassiveStiffness);
     if (settings.simpleMaxForceBodyWeights > 0.0)
       mu.simple.maxIsometricForce = settings.simpleMaxForceBodyWeights * bodyWeight;
     mu.timeConstants.activation = ms.activationTimeConstant;
@@ -85,7 +86,7 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(const Model& model, const geome
     Contact c;
     c.name = cs.name;
     c.center = model.station(cs.link, cs.center);
-    c.parameters = contact::SmoothSphereContactParameters::fromSpec(cs, spec.groundPlane);
+    c.parameters = smoothSphereContactParameters(cs, spec.groundPlane);
     c.mirror = contactMirror[i];
     contacts_.push_back(c);
   }
@@ -102,7 +103,7 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(const Model& model, const geome
   }
   for (int j = 0; j < n_; ++j) {
     passive_.push_back(
-        actuator::PassiveJointTorqueParameters::fromSpec(*spec.findCoordinate(model.coordinate(j).name)));
+        passiveJointTorqueParameters(*spec.findCoordinate(model.coordinate(j).name)));
     if (model.coordinate(j).limitTorque) limited_.push_back(j);
   }
 }

@@ -41,14 +41,4 @@ std::string findModelFile(const std::string& relativePath) {
               "\n(set PREDGAIT_MODEL_DIR to the folder holding predgait's models)");
 }
 
-std::string referenceDataDir() {
-  std::string dir;
-  if (const char* env = std::getenv("PREDGAIT_REFERENCE_DATA"); env && *env)
-    dir = env;
-  else
-    dir = (fs::path(config::kSourceModelDir).parent_path().parent_path() / "shared" / "reference").string();
-  std::error_code ec;
-  return fs::is_directory(dir, ec) ? dir : std::string();
-}
-
 }  // namespace predgait

@@ -29,7 +29,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
-#include "xml_syntax_error.hpp"
+#include "predgait/core/xml_syntax_error.hpp"
 
 namespace predgait {
 namespace {

@@ -1,4 +1,5 @@
 #include "predgait/model/simbody_model.hpp"
+#include "predgait/model/force_element_parameters.hpp"
 
 #include <functional>
 #include <map>
@@ -182,7 +183,7 @@ void SimbodyModel::addContactsAndPassiveForces(const Model& model) {
   }
   std::vector<actuator::PassiveJointTorqueParameters> params;
   for (const Coordinate& c : model.coordinates())
-    params.push_back(actuator::PassiveJointTorqueParameters::fromSpec(*s.findCoordinate(c.name)));
+    params.push_back(passiveJointTorqueParameters(*s.findCoordinate(c.name)));
   SimTK::Force::Custom(forces_, new PassiveJointForces(matter_, coordinateBodies_, std::move(params)));
 }
 

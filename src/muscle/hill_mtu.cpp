@@ -3,21 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "predgait/model/model_spec.hpp"
 
 namespace predgait::muscle {
-
-HillMtuParameters HillMtuParameters::fromSpec(const MuscleSpec& spec) {
-  HillMtuParameters p;
-  p.maxIsometricForce = spec.maxIsometricForce;
-  p.optimalFiberLength = spec.optimalFiberLength;
-  p.tendonSlackLength = spec.tendonSlackLength;
-  p.pennationAngleAtOptimal = spec.pennationAngleAtOptimal;
-  p.maxContractionVelocity = spec.maxContractionVelocity;
-  p.fiberDamping = spec.fiberDamping;
-  p.tendon = TendonCurve::make(spec.tendonStiffness);
-  return p;
-}
 
 void evaluateHillMtu(const HillMtuParameters& p, const HillMtuInput& in, HillMtuOutput& out) {
   const double lopt = p.optimalFiberLength;

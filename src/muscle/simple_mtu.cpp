@@ -2,18 +2,8 @@
 
 #include <cmath>
 
-#include "predgait/model/model_spec.hpp"
 
 namespace predgait::muscle {
-
-SimpleMtuParameters SimpleMtuParameters::fromSpec(const MuscleSpec& spec, double midRangeLength,
-                                                  double globalPassiveStiffness) {
-  SimpleMtuParameters p;
-  p.maxIsometricForce = spec.maxIsometricForce;
-  p.restLength = spec.restLength.value_or(midRangeLength);
-  p.passiveStiffness = spec.passiveStiffness.value_or(globalPassiveStiffness);
-  return p;
-}
 
 void evaluateSimpleMtu(const SimpleMtuParameters& p, double length, double a, SimpleMtuOutput& out) {
   const double lrest = p.restLength;

@@ -27,7 +27,7 @@
 #include <Eigen/Geometry>
 #include <tinyxml2.h>
 
-#include "../model/xml_syntax_error.hpp"
+#include "predgait/core/xml_syntax_error.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"

@@ -1,4 +1,5 @@
 #include "predgait/simulation/forward_simulation.hpp"
+#include "predgait/model/force_element_parameters.hpp"
 
 #include <vector>
 
@@ -41,7 +42,7 @@ ForwardSimulationResult simulateForward(const Model& model, const Eigen::VectorX
   std::vector<contact::SmoothSphereContactParameters> params;
   std::vector<multibody::Station> centers;
   for (const ContactSpec& c : contacts) {
-    params.push_back(contact::SmoothSphereContactParameters::fromSpec(c, model.spec().groundPlane));
+    params.push_back(smoothSphereContactParameters(c, model.spec().groundPlane));
     centers.push_back(model.station(c.link, c.center));
   }
   multibody::TreeData data(model.tree());

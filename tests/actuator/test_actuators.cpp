@@ -6,6 +6,7 @@
 
 #include "predgait/actuator/passive_joint_torque.hpp"
 #include "predgait/actuator/torque_motor.hpp"
+#include "predgait/model/force_element_parameters.hpp"
 #include "predgait/model/model_spec.hpp"
 #include "predgait/numdiff/central_difference.hpp"
 
@@ -119,7 +120,7 @@ TEST(PassiveJointTorque, PartialsMatchCentralDifferences) {
 TEST(Actuators, ParametersFromSpec) {
   predgait::CoordinateSpec c;
   c.damping = 0.05;
-  auto p = pa::PassiveJointTorqueParameters::fromSpec(c);
+  auto p = predgait::passiveJointTorqueParameters(c);
   EXPECT_EQ(p.damping, 0.05);
   EXPECT_EQ(p.lowerGain, 0.0);
   predgait::LimitTorqueSpec l;
@@ -130,13 +131,13 @@ TEST(Actuators, ParametersFromSpec) {
   l.upperGain = 4;
   l.upperRate = 5;
   c.limitTorque = l;
-  p = pa::PassiveJointTorqueParameters::fromSpec(c);
+  p = predgait::passiveJointTorqueParameters(c);
   EXPECT_EQ(p.upperRate, 5);
   EXPECT_EQ(p.lowerAngle, -1);
   predgait::MotorSpec m;
   m.optimalTorque = 7;
   m.timeConstant = 0.02;
-  const auto mp = pa::TorqueMotorParameters::fromSpec(m);
+  const auto mp = predgait::torqueMotorParameters(m);
   EXPECT_EQ(mp.optimalTorque, 7);
   EXPECT_EQ(mp.timeConstant, 0.02);
 }

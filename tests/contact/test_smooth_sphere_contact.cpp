@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "predgait/contact/smooth_sphere_contact.hpp"
+#include "predgait/model/force_element_parameters.hpp"
 #include "predgait/model/model_spec.hpp"
 #include "predgait/numdiff/central_difference.hpp"
 
@@ -312,7 +313,7 @@ TEST(SmoothSphereContact, ParametersFromSpec) {
   c.dissipation = 0.0387;
   predgait::GroundPlaneSpec g;
   g.height = 0.02;
-  const auto p = pc::SmoothSphereContactParameters::fromSpec(c, g);
+  const auto p = predgait::smoothSphereContactParameters(c, g);
   EXPECT_EQ(p.radius, 0.01);
   EXPECT_EQ(p.stiffness, 150000);
   EXPECT_EQ(p.groundHeight, 0.02);

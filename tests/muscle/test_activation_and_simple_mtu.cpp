@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "predgait/model/force_element_parameters.hpp"
 #include "predgait/model/model_spec.hpp"
 #include "predgait/muscle/activation_dynamics.hpp"
 #include "predgait/muscle/simple_mtu.hpp"
@@ -159,12 +160,12 @@ TEST(SimpleMtu, PartialsMatchCentralDifferences) {
 TEST(SimpleMtu, ParametersFromSpec) {
   predgait::MuscleSpec spec;
   spec.maxIsometricForce = 12.0;
-  auto p = pm::SimpleMtuParameters::fromSpec(spec, 0.11, 2.0);
+  auto p = predgait::simpleMtuParameters(spec, 0.11, 2.0);
   EXPECT_EQ(p.restLength, 0.11);
   EXPECT_EQ(p.passiveStiffness, 2.0);
   spec.restLength = 0.2;
   spec.passiveStiffness = 3.0;
-  p = pm::SimpleMtuParameters::fromSpec(spec, 0.11, 2.0);
+  p = predgait::simpleMtuParameters(spec, 0.11, 2.0);
   EXPECT_EQ(p.restLength, 0.2);
   EXPECT_EQ(p.passiveStiffness, 3.0);
   EXPECT_EQ(p.maxIsometricForce, 12.0);

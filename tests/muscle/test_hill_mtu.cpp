@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "predgait/model/force_element_parameters.hpp"
 #include "predgait/model/model_spec.hpp"
 #include "predgait/muscle/hill_mtu.hpp"
 #include "predgait/numdiff/central_difference.hpp"
@@ -142,7 +143,7 @@ TEST(HillMtu, ParametersFromSpec) {
   spec.maxContractionVelocity = 12;
   spec.tendonStiffness = 20;
   spec.fiberDamping = 0.02;
-  const pm::HillMtuParameters p = pm::HillMtuParameters::fromSpec(spec);
+  const pm::HillMtuParameters p = predgait::hillMtuParameters(spec);
   EXPECT_EQ(p.maxIsometricForce, 300);
   EXPECT_EQ(p.tendon.stiffness, 20);
   EXPECT_EQ(p.fiberDamping, 0.02);

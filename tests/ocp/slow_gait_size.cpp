@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "predgait/ocp/synthetic_gait_problem.hpp"
+#include "predgait_support/synthetic_gait_problem.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
 #include "predgait/solver/ipopt_solver.hpp"

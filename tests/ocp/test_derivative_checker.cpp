@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ocp_test_problems.hpp"
-#include "predgait/ocp/synthetic_gait_problem.hpp"
+#include "predgait_support/synthetic_gait_problem.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
 

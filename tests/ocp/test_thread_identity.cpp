@@ -5,7 +5,7 @@
 #include <random>
 
 #include "predgait/numdiff/central_difference.hpp"
-#include "predgait/ocp/synthetic_gait_problem.hpp"
+#include "predgait_support/synthetic_gait_problem.hpp"
 #include "predgait/ocp/transcription.hpp"
 
 using namespace predgait::ocp;

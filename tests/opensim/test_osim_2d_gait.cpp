@@ -18,8 +18,9 @@
 #include <tinyxml2.h>
 
 #include "model_spec_compare.hpp"
+#include "predgait_support/reference_data.hpp"
 #include "predgait/geometry/muscle_path.hpp"
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/model/model_parser.hpp"

@@ -17,9 +17,10 @@
 #include <Simbody.h>
 
 #include "predgait/actuator/passive_joint_torque.hpp"
+#include "predgait/model/force_element_parameters.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/geometry/muscle_path.hpp"
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 #include "model_spec_compare.hpp"
 #include "path_length.hpp"
 #include "predgait/model/model.hpp"
@@ -279,7 +280,7 @@ TEST(OsimImport, ParametersMapAsDocumented) {
   // their transitions end (5 degrees beyond 60 and -30 degrees).
   const predgait::CoordinateSpec& hip = *spec.findCoordinate("hip");
   ASSERT_TRUE(hip.limitTorque);
-  const auto params = predgait::actuator::PassiveJointTorqueParameters::fromSpec(hip);
+  const auto params = predgait::passiveJointTorqueParameters(hip);
   const double deg = M_PI / 180.0, t = 5 * deg;
   predgait::actuator::PassiveJointTorqueOutput out;
   predgait::actuator::evaluatePassiveJointTorque(params, 65 * deg, 0.0, out);

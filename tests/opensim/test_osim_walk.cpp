@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "predgait_support/reference_data.hpp"
 #include "predgait/gait/gait_study.hpp"
 #include "coupled_knees.hpp"
 #include "predgait/model/model.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "predgait/core/error.hpp"
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 
 using predgait::CoordinateFunction;
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 
 #include "predgait/multibody/inverse_dynamics.hpp"
 #include "predgait/multibody/kinematic_tree.hpp"

@@ -5,10 +5,6 @@
 // The lower term pushes q up, growing as q goes below q_lo; the upper term
 // pushes it down above q_up. This is the exponential form PredSim uses for
 // its passive joint torques (Falisse et al. 2019).
-namespace predgait {
-struct CoordinateSpec;
-}
-
 namespace predgait::actuator {
 
 struct PassiveJointTorqueParameters {
@@ -16,8 +12,6 @@ struct PassiveJointTorqueParameters {
   double lowerAngle = 0.0, upperAngle = 0.0;
   double lowerGain = 0.0, lowerRate = 0.0;  ///< gain 0: no lower limit torque
   double upperGain = 0.0, upperRate = 0.0;  ///< gain 0: no upper limit torque
-  /// Damping from the coordinate; the limit torque if the file gives one.
-  static PassiveJointTorqueParameters fromSpec(const CoordinateSpec& spec);
 };
 
 struct PassiveJointTorqueOutput {

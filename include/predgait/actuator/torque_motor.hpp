@@ -10,16 +10,11 @@
 // Its partials are constant. A transcription that prefers fewer variables
 // may instead drop e_m and bound e_m = a_m + tau_m da_m/dt in [-1, 1]
 // (motorExcitation gives it with its partials).
-namespace predgait {
-struct MotorSpec;
-}
-
 namespace predgait::actuator {
 
 struct TorqueMotorParameters {
   double optimalTorque = 0.0;  ///< tau_opt, N·m (N for a translation)
   double timeConstant = 0.035; ///< tau_m, s
-  static TorqueMotorParameters fromSpec(const MotorSpec& spec);
 };
 
 struct TorqueMotorOutput {

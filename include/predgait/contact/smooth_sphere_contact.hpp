@@ -24,11 +24,7 @@
 #include <vector>
 
 #include <Eigen/Core>
-
-namespace predgait {
-struct ContactSpec;
-struct GroundPlaneSpec;
-}
+#include <Eigen/Geometry>
 
 namespace predgait::contact {
 
@@ -44,7 +40,6 @@ struct SmoothSphereContactParameters {
   double hertzSmoothing = 300.0;       ///< bd, 1/m
   double huntCrossleySmoothing = 50.0; ///< bv, s/m
   double groundHeight = 0.0;           ///< h: the plane y = h
-  static SmoothSphereContactParameters fromSpec(const ContactSpec& spec, const GroundPlaneSpec& ground);
 };
 
 /// Sphere state in ground: centre position and velocity, and the angular

@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "predgait/geometry/wrap_surface.hpp"
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/multibody/tree_data.hpp"
 

@@ -16,9 +16,4 @@ std::vector<std::string> modelSearchPath();
 /// unchanged. Throws predgait::Error listing the folders searched.
 std::string findModelFile(const std::string& relativePath);
 
-/// The folder of the reference data in ../shared/reference (DESIGN.md):
-/// $PREDGAIT_REFERENCE_DATA if set, else ../shared/reference beside the
-/// source tree. Empty if that folder does not exist.
-std::string referenceDataDir();
-
 }  // namespace predgait

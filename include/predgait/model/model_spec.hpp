@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "predgait/core/error.hpp"
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 
 namespace predgait {
 

@@ -22,7 +22,7 @@
 #include <Eigen/Core>
 #include <Simbody.h>
 
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 #include "predgait/multibody/inverse_dynamics.hpp"
 
 namespace predgait {

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 #include "predgait/multibody/spatial.hpp"
 
 namespace predgait::multibody {

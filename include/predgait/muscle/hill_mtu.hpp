@@ -10,10 +10,6 @@
 
 #include "predgait/muscle/degroote_curves.hpp"
 
-namespace predgait {
-struct MuscleSpec;
-}
-
 namespace predgait::muscle {
 
 /// The De Groote 2016 scaling of the tendon-force rate: their control is
@@ -32,8 +28,6 @@ struct HillMtuParameters {
   TendonCurve tendon = TendonCurve::make(35.0);
   PassiveForceLengthParameters passive;
 
-  /// From a parsed model file (De Groote 2016 tendon curve with the file's kT).
-  static HillMtuParameters fromSpec(const MuscleSpec& spec);
 };
 
 struct HillMtuInput {

@@ -6,10 +6,6 @@
 //   l* = l_MT / l_rest,
 // l_rest the MTU length with every spanned coordinate midway between its
 // bounds. No tendon state, no force-length or force-velocity dependence.
-namespace predgait {
-struct MuscleSpec;
-}
-
 namespace predgait::muscle {
 
 struct SimpleMtuParameters {
@@ -18,11 +14,6 @@ struct SimpleMtuParameters {
   double passiveStiffness = 0.0;   ///< k_MTU (dimensionless; 2 in the seed study's best fit)
   double smoothing = 50.0;         ///< the tanh slope (50 in the seed study)
 
-  /// F_max from the file; l_rest and k_MTU from the file's overrides when
-  /// present, else the given values (the problem's mid-range length and
-  /// global k_MTU).
-  static SimpleMtuParameters fromSpec(const MuscleSpec& spec, double midRangeLength,
-                                      double globalPassiveStiffness);
 };
 
 struct SimpleMtuOutput {

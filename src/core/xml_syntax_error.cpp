@@ -1,4 +1,6 @@
-#include "xml_syntax_error.hpp"
+#include "predgait/core/xml_syntax_error.hpp"
+
+#include <tinyxml2.h>
 
 #include "predgait/core/text_numbers.hpp"
 

@@ -1,4 +1,4 @@
-#include "predgait/ocp/synthetic_gait_problem.hpp"
+#include "predgait_support/synthetic_gait_problem.hpp"
 
 #include <algorithm>
 #include <cmath>

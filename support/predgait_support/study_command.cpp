@@ -1,4 +1,4 @@
-#include "predgait/gait/study_command.hpp"
+#include "predgait_support/study_command.hpp"
 
 #include <iostream>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "predgait/model/coordinate_function.hpp"
+#include "predgait/multibody/coordinate_function.hpp"
 
 #include <algorithm>
 #include <cmath>

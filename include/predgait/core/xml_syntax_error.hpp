@@ -1,12 +1,14 @@
 #pragma once
-// Internal to predgait (not installed): the one-line error for a file that
-// tinyxml2 could not parse, shared by the model-file parser and the OpenSim
-// importer.
+// The one-line error for a file that tinyxml2 could not parse, shared by the
+// model-file parser and the OpenSim importer (tinyxml2 is declared, not
+// included, so this header needs no tinyxml2 headers to be installed).
 #include <string>
 
-#include <tinyxml2.h>
-
 #include "predgait/core/error.hpp"
+
+namespace tinyxml2 {
+class XMLDocument;
+}
 
 namespace predgait::detail {
 
