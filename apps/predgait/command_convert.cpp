@@ -2,6 +2,7 @@
 // model and writes the equivalent predgait model file (URDF + predgait
 // extensions). The written file is read back and built before the command
 // reports success, so a converted file always loads.
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
@@ -15,12 +16,24 @@ namespace predgait::cli {
 
 int runConvert(const Args& given) {
   Args args = given;
+  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
+    std::cout << "usage: predgait convert IN.osim OUT.urdf [--ignore NAME ...]\n"
+                 "  Writes an OpenSim model as a predgait model file, leaving out the named components\n"
+                 "  (docs/opensim-import.md). OUT must not be IN.\n";
+    return 0;
+  }
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");
   if (args.size() != 2) {
     std::cerr << "usage: predgait convert IN.osim OUT.urdf [--ignore NAME ...]\n";
     return 2;
   }
+  // Before anything is read: the output must not be the input (by any
+  // name, a link included), or a typo replaces the OpenSim model.
+  std::error_code ec;
+  if (args[0] == args[1] || std::filesystem::equivalent(args[0], args[1], ec))
+    throw Error(args[1] + ": is the input model itself; refusing to overwrite it (choose another output name)");
+  if (std::filesystem::is_directory(args[1], ec)) throw Error(args[1] + ": is a folder; give the output file's name");
   const ModelSpec spec = importOsimFile(args[0], options);
   const Model model(spec);  // refuse what would not load
   writeModelFile(spec, args[1]);

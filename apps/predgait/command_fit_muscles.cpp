@@ -15,6 +15,13 @@ namespace predgait::cli {
 
 int runFitMuscles(const Args& given) {
   Args args = given;
+  const char* usage = "usage: predgait fit-muscles MODEL [--json] [--samples N] [--tolerance METRES] [--refit]\n";
+  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
+    std::cout << usage
+              << "  Fits (or reloads from MODEL's .mtu-polynomials cache) the MTU geometry polynomials and\n"
+                 "  reports their fit quality. Exit 1 if any MTU missed its thresholds (each is named).\n";
+    return 0;
+  }
   const bool json = takeFlag(args, "--json");
   geometry::MuscleGeometrySettings settings;
   bool refit = takeFlag(args, "--refit");
@@ -24,7 +31,7 @@ int runFitMuscles(const Args& given) {
     settings.fit.momentArmTolerance = settings.fit.lengthTolerance;
   }
   if (args.size() != 1) {
-    std::cerr << "usage: predgait fit-muscles MODEL [--json] [--samples N] [--tolerance METRES] [--refit]\n";
+    std::cerr << usage;
     return 2;
   }
   const Model model = Model::fromFile(args[0]);

@@ -149,6 +149,11 @@ void printText(const Model& model, std::ostream& os) {
 
 int runInfo(const Args& given) {
   Args args = given;
+  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
+    std::cout << "usage: predgait info MODEL [--json] [--ignore NAME ...]   (--ignore: .osim models)\n"
+                 "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving.\n";
+    return 0;
+  }
   const bool json = takeFlag(args, "--json");
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");

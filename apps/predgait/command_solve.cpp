@@ -10,26 +10,49 @@
 
 namespace predgait::cli {
 
+namespace {
+const char* kSolveUsage =
+    "usage: predgait solve PROBLEM_FILE --out DIR [--overwrite]\n"
+    "  Solves the problem (docs/problem-file.md) and writes DIR as a whole (docs/results-folder.md).\n"
+    "  A non-converged result never replaces a converged one in DIR: it goes to DIR.unconverged,\n"
+    "  unless --overwrite is given. Exit 0 converged, 1 not converged or interrupted, 2 bad usage.\n";
+const char* kCheckUsage =
+    "usage: predgait check-derivatives PROBLEM_FILE [--tolerance X]\n"
+    "  Compares the gait NLP's exact derivatives at the initial guess with central differences.\n"
+    "  Exit 0 if the largest relative error is within the tolerance (default 1e-6), else 1.\n";
+}  // namespace
+
 int runSolve(const Args& given) {
   Args args = given;
+  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
+    std::cout << kSolveUsage;
+    return 0;
+  }
+  gait::ResultsFolderOptions results;
+  results.overwrite = takeFlag(args, "--overwrite");
   const auto out = takeOption(args, "--out");
   if (args.size() != 1 || !out) {
-    std::cerr << "usage: predgait solve PROBLEM_FILE --out DIR\n";
+    std::cerr << kSolveUsage;
     return 2;
   }
   const gait::GaitStudy study = gait::readGaitStudyFile(args[0]);
-  const gait::GaitSolution s = gait::runGaitStudy(study, *out, std::cerr);
-  std::cout << (s.solve.converged ? "converged" : "did not converge") << " (" << s.solve.status << "): "
-            << s.solve.iterations << " iterations, " << s.solve.solveSeconds << " s; results in " << *out << "\n";
+  const gait::GaitSolution s = gait::runGaitStudy(study, *out, std::cerr, results);
+  std::cout << (s.solve.converged ? "converged" : s.solve.interrupted ? "interrupted" : "did not converge") << " ("
+            << s.solve.status << "): " << s.solve.iterations << " iterations, " << s.solve.solveSeconds
+            << " s; results in " << s.resultsFolder << "\n";
   return s.solve.converged ? 0 : 1;
 }
 
 int runCheckDerivatives(const Args& given) {
   Args args = given;
+  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
+    std::cout << kCheckUsage;
+    return 0;
+  }
   double tolerance = 1e-6;
   if (const auto t = takeOption(args, "--tolerance")) tolerance = parsePositiveDouble(*t, "--tolerance");
   if (args.size() != 1) {
-    std::cerr << "usage: predgait check-derivatives PROBLEM_FILE [--tolerance X]\n";
+    std::cerr << kCheckUsage;
     return 2;
   }
   const gait::GaitStudy study = gait::readGaitStudyFile(args[0]);

@@ -1,6 +1,10 @@
 #include "predgait/core/thread_pool.hpp"
 
 #include <algorithm>
+#include <string>
+#include <system_error>
+
+#include "predgait/core/error.hpp"
 
 namespace predgait {
 
@@ -15,19 +19,35 @@ int ThreadPool::hardwareThreads() {
 }
 
 ThreadPool::ThreadPool(int threads) {
-  if (threads <= 0) threads = hardwareThreads();
+  if (threads < 0 || threads > kMaxThreads)
+    throw Error("thread pool: " + std::to_string(threads) + " threads asked for; 0 (one per core) to " +
+                std::to_string(kMaxThreads) + " allowed");
+  if (threads == 0) threads = std::min(hardwareThreads(), kMaxThreads);
   workers_.reserve(threads - 1);
-  for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { workerLoop(w); });
+  try {
+    for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { workerLoop(w); });
+  } catch (const std::system_error& e) {
+    // A constructor that throws runs no destructor: stop the threads that
+    // did start here, or their joinable std::thread objects terminate the
+    // process (and they would wait forever for work).
+    const size_t started = workers_.size();
+    stopWorkers();
+    throw Error("thread pool: could not start thread " + std::to_string(started + 2) + " of " +
+                std::to_string(threads) + " (" + e.what() + "); ask for fewer threads");
+  }
 }
 
-ThreadPool::~ThreadPool() {
+void ThreadPool::stopWorkers() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
   }
   wake_.notify_all();
   for (auto& t : workers_) t.join();
+  workers_.clear();
 }
+
+ThreadPool::~ThreadPool() { stopWorkers(); }
 
 void ThreadPool::runTasks(int worker) {
   for (;;) {

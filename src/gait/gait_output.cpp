@@ -1,6 +1,9 @@
 #include "predgait/gait/gait_output.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <ostream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -243,6 +246,78 @@ ocp::Trajectory readHalfCycle(const std::string& path) {
       out.stateNames.push_back(t.columns[c]);
     }
   }
+  out.states.resize(t.numRows(), static_cast<Eigen::Index>(stateCols.size()));
+  out.controls.resize(t.numRows(), static_cast<Eigen::Index>(controlCols.size()));
+  for (size_t i = 0; i < stateCols.size(); ++i) out.states.col(i) = t.values.col(stateCols[i]);
+  for (size_t i = 0; i < controlCols.size(); ++i) out.controls.col(i) = t.values.col(controlCols[i]);
+  return out;
+}
+
+ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log) {
+  TimeSeriesTable t = readStorageFile(path);
+  // The tables writeGaitSolution writes over the full cycle [0, 2T]: the
+  // half cycle is their first half (its last row is the one at T).
+  static const std::set<std::string> fullCycleTables = {"coordinates", "speeds", "accelerations", "muscles",
+                                                         "motors"};
+  if (fullCycleTables.count(t.name) && t.numRows() >= 3) {
+    const double half = t.time[0] + 0.5 * (t.time[t.numRows() - 1] - t.time[0]);
+    Eigen::Index rows = 0;
+    while (rows < t.numRows() && t.time[rows] <= half * (1.0 + 1e-9) + 1e-12) ++rows;
+    t.time = t.time.head(rows).eval();
+    t.values = t.values.topRows(rows).eval();
+  }
+  if (t.numRows() < 2) throw InputError({path, 0}, "guess", "needs at least two rows");
+  const Model& model = problem.model();
+  if (t.inDegrees) {
+    constexpr double kRadiansPerDegree = 0.017453292519943295;
+    for (const Coordinate& c : model.coordinates()) {
+      if (c.kind != AxisKind::Rotation) continue;
+      for (const std::string& label : {c.name, c.name + "_speed", c.name + "_acceleration"}) {
+        const int col = t.column(label);
+        if (col >= 0) t.values.col(col) *= kRadiansPerDegree;
+      }
+    }
+  }
+  const std::vector<std::string>& states = problem.stateNames();
+  const std::vector<std::string>& controls = problem.controlNames();
+  ocp::Trajectory out;
+  out.time = t.time.array() - t.time[0];
+  std::vector<int> stateCols, controlCols;
+  std::vector<std::string> unknown;
+  for (size_t c = 0; c < t.columns.size(); ++c) {
+    const std::string& name = t.columns[c];
+    if (std::find(states.begin(), states.end(), name) != states.end()) {
+      stateCols.push_back(static_cast<int>(c));
+      out.stateNames.push_back(name);
+    } else if (std::find(controls.begin(), controls.end(), name) != controls.end()) {
+      controlCols.push_back(static_cast<int>(c));
+      out.controlNames.push_back(name);
+    } else {
+      unknown.push_back(name);
+    }
+  }
+  auto list = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (size_t i = 0; i < names.size() && i < 20; ++i) s += (i ? ", " : "") + names[i];
+    if (names.size() > 20) s += ", ... (" + std::to_string(names.size()) + " in all)";
+    return s;
+  };
+  if (!unknown.empty())
+    throw InputError({path, 0}, "column labels",
+                     std::to_string(unknown.size()) + " column(s) name no state or control of model " + model.name() +
+                         ": " + list(unknown) + " (a guess from another model, or a misspelt label?)");
+  std::vector<std::string> missingStates, missingControls;
+  for (const std::string& s : states)
+    if (std::find(out.stateNames.begin(), out.stateNames.end(), s) == out.stateNames.end()) missingStates.push_back(s);
+  for (const std::string& c : controls)
+    if (std::find(out.controlNames.begin(), out.controlNames.end(), c) == out.controlNames.end())
+      missingControls.push_back(c);
+  if (!missingStates.empty())
+    log << "predgait: warning: the guess " << path << " lacks " << missingStates.size() << " of " << states.size()
+        << " states, which start from the middle of their bounds: " << list(missingStates) << "\n";
+  if (!missingControls.empty() && missingControls.size() < controls.size())
+    log << "predgait: warning: the guess " << path << " lacks " << missingControls.size() << " of " << controls.size()
+        << " controls: " << list(missingControls) << "\n";
   out.states.resize(t.numRows(), static_cast<Eigen::Index>(stateCols.size()));
   out.controls.resize(t.numRows(), static_cast<Eigen::Index>(controlCols.size()));
   for (size_t i = 0; i < stateCols.size(); ++i) out.states.col(i) = t.values.col(stateCols[i]);

@@ -63,7 +63,10 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
 
   // ---- The full cycle: the half cycle, then its mirror shifted by T, then
   // the first node again one stride on, so the cycle is closed (0-100 %).
-  const int rows = 2 * N;
+  // The mirror's last node would fall at 2T too, where the closing row is:
+  // it is left out, so time strictly increases (every .sto reader,
+  // predgait's own included, rejects a repeated time).
+  const int rows = 2 * N - 1;
   Eigen::VectorXd time(rows);
   Eigen::MatrixXd X(rows, problem.numStates()), U(rows, problem.numControls());
   for (int r = 0; r < N; ++r) {
@@ -71,7 +74,7 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
     X.row(r) = half.states.row(r);
     U.row(r) = half.controls.row(r);
   }
-  for (int r = 1; r < N; ++r) {
+  for (int r = 1; r < N - 1; ++r) {
     time[N - 1 + r] = T + half.time[r];
     for (int i = 0; i < problem.numStates(); ++i)
       X(N - 1 + r, i) = problem.stateMirrorSign()[i] * half.states(r, problem.stateMirror()[i]);

@@ -1,13 +1,19 @@
 #include "predgait/gait/gait_study.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/gait_output.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
@@ -23,13 +29,65 @@ namespace {
 class StudyReader {
 public:
   StudyReader(std::string file, const std::string& text) : file_(std::move(file)) {
+    // Where the parser is, as a key path ("mesh.intervals", "ipopt.tol",
+    // "midline_goals[1].weight"), kept by the parser callback so that errors
+    // the parser raises without a position (a number overflowing a double)
+    // and duplicate keys (which nlohmann would silently let the last win) are
+    // reported with the key.
+    struct Frame {
+      bool array = false;
+      int index = 0;
+      std::string key;
+      std::set<std::string> keys;
+    };
+    std::vector<Frame> frames;
+    auto where = [&frames] {
+      std::string p;
+      for (const Frame& f : frames) {
+        if (f.array) p += "[" + std::to_string(f.index) + "]";
+        else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+      }
+      return p;
+    };
+    auto completed = [&frames] {
+      if (!frames.empty() && frames.back().array) ++frames.back().index;
+    };
+    struct Duplicate {
+      std::string path;
+    };
+    const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+      switch (event) {
+        case json::parse_event_t::object_start: frames.push_back({false, 0, "", {}}); break;
+        case json::parse_event_t::array_start: frames.push_back({true, 0, "", {}}); break;
+        case json::parse_event_t::key: {
+          Frame& f = frames.back();
+          f.key = parsed.get<std::string>();
+          if (!f.keys.insert(f.key).second) throw Duplicate{where()};
+          break;
+        }
+        case json::parse_event_t::object_end:
+        case json::parse_event_t::array_end:
+          frames.pop_back();
+          completed();
+          break;
+        case json::parse_event_t::value: completed(); break;
+      }
+      return true;
+    };
     try {
-      root_ = json::parse(text);
+      root_ = json::parse(text, callback);
+    } catch (const Duplicate& d) {
+      fail(d.path, "appears twice in one object (which one was meant?)");
     } catch (const json::parse_error& e) {
       // nlohmann reports a byte offset: turn it into a line.
       const size_t upto = std::min<size_t>(e.byte, text.size());
       const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + upto, '\n'));
       throw InputError({file_, line}, "problem file", std::string("not valid JSON: ") + e.what());
+    } catch (const json::exception& e) {
+      // Number overflow (1e309): the value of the key being read.
+      const std::string path = where();
+      throw InputError({file_, 0}, path.empty() ? "problem file" : "\"" + path + "\"",
+                       std::string("not a usable value: ") + e.what());
     }
     if (!root_.is_object()) fail("", "the problem file must be a JSON object");
   }
@@ -44,17 +102,30 @@ public:
         fail(where.empty() ? it.key() : where + "." + it.key(), "unknown key (a typo?)");
   }
 
+  // Every number of the file passes here: its type, finiteness and, for the
+  // keys listed in limits(), its range, so a key added later is checked as
+  // soon as it is read through these helpers and listed.
   double number(const json& object, const std::string& key, const std::string& path, double fallback) const {
     if (!object.contains(key)) return fallback;
     const json& v = object.at(key);
     if (!v.is_number() || !std::isfinite(v.get<double>())) fail(path, "must be a finite number");
-    return v.get<double>();
+    const double x = v.get<double>();
+    checkRange(path, x);
+    return x;
   }
   int integer(const json& object, const std::string& key, const std::string& path, int fallback) const {
     if (!object.contains(key)) return fallback;
     const json& v = object.at(key);
     if (!v.is_number_integer()) fail(path, "must be a whole number");
-    return v.get<int>();
+    // Read as the widest type first: get<int>() of 4294967300 wraps to 4.
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                          : v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) fail(path, "is " + v.dump() + ", out of range");
+    const int x = v.get<int>();
+    checkRange(path, x);
+    return x;
   }
   std::string text(const json& object, const std::string& key, const std::string& path,
                    const std::string& fallback) const {
@@ -75,6 +146,39 @@ public:
     if (!parent.contains(key)) return empty;
     if (!parent.at(key).is_object()) fail(key, "must be an object");
     return parent.at(key);
+  }
+
+  struct Limit {
+    double lower, upper;
+    bool lowerOpen;  // lower itself excluded
+    const char* meaning;
+  };
+  // Ranges of keys whose values outside them would be accepted and silently
+  // mean something else (a negative tolerance is always met; a negative
+  // exponent rewards activation; 100000 threads exhaust the process).
+  static const std::map<std::string, Limit>& limits() {
+    static const std::map<std::string, Limit> table = {
+        {"mesh.intervals", {2, 100000, false, "mesh intervals"}},
+        {"threads", {0, ThreadPool::kMaxThreads, false, "threads (0: one per core)"}},
+        {"progress_interval", {0, std::numeric_limits<int>::max(), false, "iterations between progress lines"}},
+        {"geometry.samples", {1, 10000000, false, "samples per MTU"}},
+        {"geometry.length_tolerance", {0, HUGE_VAL, true, "a length RMSE threshold, m"}},
+        {"geometry.moment_arm_tolerance", {0, HUGE_VAL, true, "a moment-arm RMSE threshold, m"}},
+        {"weights.activation_exponent", {0, HUGE_VAL, true, "the exponent of the activation term"}},
+    };
+    return table;
+  }
+  void checkRange(const std::string& path, double x) const {
+    const auto it = limits().find(path);
+    if (it == limits().end()) return;
+    const Limit& l = it->second;
+    if ((l.lowerOpen ? x > l.lower : x >= l.lower) && x <= l.upper) return;
+    std::ostringstream range;
+    range << (l.lowerOpen ? "above " : "at least ") << l.lower;
+    if (l.upper < HUGE_VAL) range << " and at most " << l.upper;
+    std::ostringstream value;
+    value << x;
+    fail(path, "is " + value.str() + "; " + l.meaning + " must be " + range.str());
   }
 
   // A path in the file: relative to the file's folder, else a shipped model.
@@ -228,7 +332,8 @@ GaitStudy readGaitStudyFile(const std::string& path) {
     const json& v = it.value();
     std::string value;
     if (v.is_string()) value = v.get<std::string>();
-    else if (v.is_number_integer()) value = std::to_string(v.get<long long>());
+    else if (v.is_number_unsigned()) value = std::to_string(v.get<std::uint64_t>());
+    else if (v.is_number_integer()) value = std::to_string(v.get<std::int64_t>());
     else if (v.is_number()) value = nlohmann::json(v).dump();
     else r.fail("ipopt." + it.key(), "must be a string or a number");
     s.ipoptOptions.push_back({it.key(), value});
@@ -263,12 +368,17 @@ GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
   if (study.initialGuess.empty()) {
     transcription_->setInitialGuess(problem_->coldStart());
   } else {
-    ocp::Trajectory guess = readHalfCycle(study.initialGuess);
+    std::ostringstream quiet;
+    ocp::Trajectory guess = readGaitGuess(study.initialGuess, *problem_, log ? *log : quiet);
     transcription_->setInitialGuess(guess);
   }
 }
 
-GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log) {
+GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log,
+                          const ResultsFolderOptions& results) {
+  // First of all: a solve of hours must not be thrown away because --out
+  // turns out unusable or busy at the end.
+  ResultsFolder folder(outFolder, results);
   GaitStudySetup setup(study, &log);
   ocp::Transcription& nlp = setup.transcription();
   log << "predgait: " << study.meshIntervals << " mesh intervals (" << ocp::toString(study.scheme) << "), "
@@ -298,9 +408,14 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   const ocp::Trajectory half = nlp.unpack(result.x);
   const Eigen::VectorXd integrals = nlp.integrals(result.x.data());
   GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);
-  writeGaitSolution(solution, setup.problem(), outFolder);
+  writeGaitSolution(solution, setup.problem(), folder.staging());
+  solution.resultsFolder = folder.commit(summary.converged);
+  if (solution.resultsFolder != folder.destination())
+    log << "predgait: " << folder.destination() << " holds a converged result, kept; this non-converged one is in "
+        << solution.resultsFolder << " (--overwrite replaces)\n";
   log << "predgait: " << (summary.converged ? "converged" : "did NOT converge") << " (" << summary.status << ") after "
-      << summary.iterations << " iterations in " << summary.solveSeconds << " s; results in " << outFolder << "\n";
+      << summary.iterations << " iterations in " << summary.solveSeconds << " s; results in " << solution.resultsFolder
+      << "\n";
   return solution;
 }
 

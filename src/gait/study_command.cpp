@@ -1,9 +1,11 @@
 #include "predgait/gait/study_command.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
 #include "predgait/core/error.hpp"
+#include "predgait/core/thread_pool.hpp"
 
 namespace predgait::gait {
 
@@ -23,6 +25,8 @@ std::string usage(const StudyCommand& c) {
      << "  --max-iter N            Ipopt iteration limit (default 10000)\n"
      << "  --tol X                 Ipopt tolerance (default 1e-4)\n"
      << "  --ipopt NAME=VALUE      any Ipopt option (repeatable)\n"
+     << "  --overwrite             replace a converged result in DIR even with a non-converged one\n"
+     << "                          (without it such a result goes to DIR.unconverged)\n"
      << "  --quiet                 no progress lines\n"
      << "  --help                  this text\n";
   return os.str();
@@ -42,7 +46,9 @@ double parseNumber(const std::string& option, const std::string& text) {
 
 int parseInt(const std::string& option, const std::string& text) {
   const double v = parseNumber(option, text);
-  if (v != static_cast<int>(v)) throw Error(option + ": '" + text + "' is not a whole number");
+  // Range first: casting a double beyond int's range is undefined behaviour.
+  if (!(std::abs(v) <= 2147483647.0) || v != std::trunc(v))
+    throw Error(option + ": '" + text + "' is not a whole number in int range");
   return static_cast<int>(v);
 }
 
@@ -50,6 +56,7 @@ int parseInt(const std::string& option, const std::string& text) {
 
 int runStudyCommand(StudyCommand c, int argc, char** argv) {
   std::string out = c.defaultOut;
+  ResultsFolderOptions results;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -86,6 +93,8 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         const size_t eq = nv.find('=');
         if (eq == std::string::npos || eq == 0) throw Error("--ipopt: expected NAME=VALUE, got '" + nv + "'");
         c.study.ipoptOptions.push_back({nv.substr(0, eq), nv.substr(eq + 1)});
+      } else if (a == "--overwrite") {
+        results.overwrite = true;
       } else if (a == "--quiet") {
         c.study.progressInterval = 0;
       } else {
@@ -94,19 +103,22 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
     }
     if (!(c.study.problem.targetSpeed > 0.0)) throw Error("--speed must be positive");
     if (c.study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
+    if (c.study.threads < 0 || c.study.threads > ThreadPool::kMaxThreads)
+      throw Error("--threads: 0 (one per core) to " + std::to_string(ThreadPool::kMaxThreads));
   } catch (const Error& e) {
     std::cerr << c.program << ": " << e.what() << "\n" << usage(c);
     return 2;
   }
   try {
-    const GaitSolution s = runGaitStudy(c.study, out, std::cerr);
+    const GaitSolution s = runGaitStudy(c.study, out, std::cerr, results);
     const GaitMetrics& m = s.metrics;
-    std::cout << c.program << ": " << (s.solve.converged ? "converged" : "did not converge") << " (" << s.solve.status
+    std::cout << c.program << ": "
+              << (s.solve.converged ? "converged" : s.solve.interrupted ? "interrupted" : "did not converge") << " (" << s.solve.status
               << "), " << s.solve.iterations << " iterations, " << s.solve.solveSeconds << " s\n"
               << "  speed " << m.speed << " m/s, stride " << m.strideLength << " m at " << m.strideFrequency
               << " Hz, duty factor " << m.dutyFactor << ", peak vertical GRF " << m.peakVerticalGrfBw
               << " BW, percent congruity " << m.percentCongruity << " %\n"
-              << "  results in " << out << "/ (summary.json; coordinates.mot and ground_reactions.mot open in"
+              << "  results in " << s.resultsFolder << "/ (summary.json; coordinates.mot and ground_reactions.mot open in"
               << " OpenSim; *.svg plots open in a browser)\n";
     return s.solve.converged ? 0 : 1;
   } catch (const Error& e) {

@@ -16,7 +16,13 @@ namespace fs = std::filesystem;
 namespace predgait::geometry {
 
 namespace {
-constexpr const char* kCacheMagic = "predgait-mtu-polynomials 1";
+// Version 2 added the checksum line.
+constexpr const char* kCacheMagic = "predgait-mtu-polynomials 2";
+
+// The checksum covers the key (the model file's text, the settings) and
+// every byte after the checksum line, so one changed coefficient or fit
+// quality figure is noticed and the file is refitted instead of trusted.
+std::string cacheChecksum(const std::string& key, const std::string& body) { return hashText(key + "\n" + body); }
 
 std::string cacheKey(const Model& model, const MuscleGeometrySettings& settings) {
   // The model file's text decides the paths and ranges; a model built in
@@ -135,13 +141,32 @@ MuscleGeometrySet loadOrFitMuscleGeometry(const Model& model, const MuscleGeomet
   std::error_code ec;
   if (!refit && fs::exists(file, ec)) {
     try {
-      std::istringstream in(readFile(file));
-      std::string magic, keyLine;
-      std::getline(in, magic);
-      std::getline(in, keyLine);
-      int count = -1;
-      in >> count;
-      if (magic == kCacheMagic && keyLine == "key " + key && count == static_cast<int>(model.spec().muscles.size())) {
+      const std::string text = readFile(file);
+      // Header: magic, key and checksum lines; the body is the rest.
+      size_t at = 0;
+      auto line = [&]() {
+        const size_t end = text.find('\n', at);
+        if (end == std::string::npos) throw Error("truncated header");
+        std::string l = text.substr(at, end - at);
+        at = end + 1;
+        return l;
+      };
+      const std::string magic = line(), keyLine = line(), sumLine = line();
+      const std::string body = text.substr(at);
+      if (magic != kCacheMagic) {
+        std::cerr << "predgait: MTU polynomial cache " << file << " is of another format version; refitting\n";
+      } else if (keyLine != "key " + key) {
+        // The model file or the fit settings changed since: expected, quiet.
+      } else if (sumLine != "checksum " + cacheChecksum(key, body)) {
+        std::cerr << "predgait: warning: MTU polynomial cache " << file
+                  << " fails its checksum (edited or corrupted); refitting\n";
+      } else {
+        std::istringstream in(body);
+        int count = -1;
+        in >> count;
+        if (count != static_cast<int>(model.spec().muscles.size()))
+          throw Error("lists " + std::to_string(count) + " MTUs, the model has " +
+                      std::to_string(model.spec().muscles.size()));
         MuscleGeometrySet set;
         const std::vector<MusclePath> paths = musclePaths(model);
         for (int m = 0; m < count; ++m) {
@@ -159,16 +184,19 @@ MuscleGeometrySet loadOrFitMuscleGeometry(const Model& model, const MuscleGeomet
         return set;
       }
     } catch (const Error& e) {
-      std::cerr << "predgait: ignoring unreadable MTU polynomial cache " << file << ": " << e.what() << "\n";
+      std::cerr << "predgait: warning: ignoring unreadable MTU polynomial cache " << file << ": " << e.what()
+                << "; refitting\n";
     }
   }
   MuscleGeometrySet set = fitMuscleGeometry(model, settings);
-  std::ostringstream out;
-  out << kCacheMagic << "\nkey " << key << "\n" << set.muscles.size() << "\n";
+  std::ostringstream body;
+  body << set.muscles.size() << "\n";
   for (const MuscleGeometry& mg : set.muscles) {
-    out << mg.name << "\n";
-    muscle::writePolynomialFit(out, mg.fit);
+    body << mg.name << "\n";
+    muscle::writePolynomialFit(body, mg.fit);
   }
+  std::ostringstream out;
+  out << kCacheMagic << "\nkey " << key << "\nchecksum " << cacheChecksum(key, body.str()) << "\n" << body.str();
   // A folder without write bits (shared reference data) is left alone even
   // where the process could write it anyway (as root).
   const fs::path folder = fs::path(file).parent_path().empty() ? fs::path(".") : fs::path(file).parent_path();

@@ -1,6 +1,9 @@
 #include "predgait/io/time_series.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -68,12 +71,35 @@ TimeSeriesTable readStorageFile(const std::string& path) {
   bool inHeader = true, haveLabels = false;
   std::vector<std::vector<double>> rows;
   std::vector<int> rowLines;
+  // Header counts, checked against the body when given (-1: absent).
+  long long nRows = -1, nColumns = -1;
+  int nRowsLine = 0, nColumnsLine = 0;
+  auto headerCount = [&](const std::string& key, const std::string& value) {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || errno == ERANGE || v < 0)
+      throw InputError({path, lineNo}, key, "'" + value + "' is not a count");
+    return v;
+  };
   while (std::getline(in, line)) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (inHeader) {
       if (lineNo == 1) t.name = line;
-      if (line.rfind("inDegrees=", 0) == 0) t.inDegrees = line.substr(10) == "yes";
+      if (line.rfind("inDegrees=", 0) == 0) {
+        const std::string v = line.substr(10);
+        if (v != "yes" && v != "no") throw InputError({path, lineNo}, "inDegrees", "must be yes or no, found '" + v + "'");
+        t.inDegrees = v == "yes";
+      }
+      if (line.rfind("nRows=", 0) == 0) {
+        nRows = headerCount("nRows", line.substr(6));
+        nRowsLine = lineNo;
+      }
+      if (line.rfind("nColumns=", 0) == 0) {
+        nColumns = headerCount("nColumns", line.substr(9));
+        nColumnsLine = lineNo;
+      }
       if (line == "endheader") inHeader = false;
       continue;
     }
@@ -84,7 +110,16 @@ TimeSeriesTable readStorageFile(const std::string& path) {
       labels >> label;
       if (label != "time")
         throw InputError({path, lineNo}, "column labels", "the first column must be 'time', found '" + label + "'");
-      while (labels >> label) t.columns.push_back(label);
+      while (labels >> label) {
+        // A repeated label would make one of the two columns unreachable by name.
+        if (std::find(t.columns.begin(), t.columns.end(), label) != t.columns.end())
+          throw InputError({path, lineNo}, "column labels", "'" + label + "' appears twice");
+        t.columns.push_back(label);
+      }
+      if (nColumns >= 0 && nColumns != static_cast<long long>(t.columns.size()) + 1)
+        throw InputError({path, nColumnsLine}, "nColumns",
+                         "says " + std::to_string(nColumns) + " but line " + std::to_string(lineNo) + " labels " +
+                             std::to_string(t.columns.size() + 1) + " columns (time included)");
       haveLabels = true;
       continue;
     }
@@ -108,6 +143,10 @@ TimeSeriesTable readStorageFile(const std::string& path) {
   }
   if (inHeader) throw InputError({path, lineNo}, "header", "no 'endheader' line");
   if (!haveLabels) throw InputError({path, lineNo}, "header", "no column labels after 'endheader'");
+  if (nRows >= 0 && nRows != static_cast<long long>(rows.size()))
+    throw InputError({path, nRowsLine}, "nRows",
+                     "says " + std::to_string(nRows) + " but the file has " + std::to_string(rows.size()) +
+                         " rows (truncated or edited?)");
   t.time.resize(rows.size());
   t.values.resize(rows.size(), t.columns.size());
   for (size_t r = 0; r < rows.size(); ++r) {

@@ -32,14 +32,17 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// ---------------------------------------------------------------- SIGINT
+// ------------------------------------------------------- SIGINT, SIGTERM
+// SIGTERM is what a cluster scheduler sends at its time limit (and `kill`
+// by default): it stops the solve like Ctrl-C, at the next iteration, so the
+// last iterate is still written (marked interrupted).
 volatile std::sig_atomic_t interruptRequested = 0;
 
-extern "C" void onInterrupt(int) {
+extern "C" void onInterrupt(int sig) {
   if (interruptRequested) {
-    // Second Ctrl-C: the usual behaviour.
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
+    // A second signal: the usual behaviour (end now).
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
     return;
   }
   interruptRequested = 1;
@@ -55,10 +58,14 @@ public:
     sa.sa_handler = onInterrupt;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = 0;
-    sigaction(SIGINT, &sa, &previous_);
+    sigaction(SIGINT, &sa, &previousInt_);
+    sigaction(SIGTERM, &sa, &previousTerm_);
   }
   ~InterruptGuard() {
-    if (active_) sigaction(SIGINT, &previous_, nullptr);
+    if (active_) {
+      sigaction(SIGINT, &previousInt_, nullptr);
+      sigaction(SIGTERM, &previousTerm_, nullptr);
+    }
     interruptRequested = 0;
   }
   InterruptGuard(const InterruptGuard&) = delete;
@@ -66,7 +73,8 @@ public:
 
 private:
   bool active_;
-  struct sigaction previous_ {};
+  struct sigaction previousInt_ {};
+  struct sigaction previousTerm_ {};
 };
 
 double toIpoptBound(double v) {

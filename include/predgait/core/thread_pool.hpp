@@ -16,8 +16,14 @@ namespace predgait {
 
 class ThreadPool {
 public:
+  /// The most threads a pool accepts: far beyond any useful evaluation
+  /// parallelism, well below what exhausts a process.
+  static constexpr int kMaxThreads = 256;
+
   /// `threads` workers in all, the calling thread included (so 1 means no
   /// extra thread, everything runs inline); 0 picks the hardware concurrency.
+  /// Throws predgait::Error for a count outside [0, kMaxThreads] or if the
+  /// system cannot start the threads (those already started are stopped).
   explicit ThreadPool(int threads = 0);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
@@ -39,6 +45,7 @@ public:
 
 private:
   void workerLoop(int worker);
+  void stopWorkers();
   void runTasks(int worker);
 
   std::vector<std::thread> workers_;

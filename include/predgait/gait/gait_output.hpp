@@ -3,6 +3,7 @@
 // in degrees, ground reactions in the external-loads layout), CSV, the
 // summary.json every gait solve writes, SVG plots, and the half cycle for
 // warm starts. Every file is written atomically.
+#include <iosfwd>
 #include <string>
 
 
@@ -27,5 +28,14 @@ std::string gaitSummaryJson(const GaitSolution& solution, const GaitProblem& pro
 /// columns are named like the problem's states and controls) as a
 /// trajectory for a warm start; throws InputError on a malformed file.
 ocp::Trajectory readHalfCycle(const std::string& path);
+
+/// Reads a warm-start guess for `problem`, checked against it: a column
+/// that is no state or control of the problem is an InputError (a guess
+/// from another model, a misspelt name), each state the guess lacks is
+/// named in a warning on `log` (it starts from the middle of its bounds),
+/// `inDegrees=yes` is honoured (angles, angular speeds and accelerations
+/// converted to radians), and a full-cycle table written by predgait
+/// (coordinates.mot, speeds.sto, ...) contributes its first half cycle.
+ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log);
 
 }  // namespace predgait::gait

@@ -35,6 +35,9 @@ struct SolveSummary {
 
 struct GaitSolution {
   SolveSummary solve;
+  /// Where runGaitStudy wrote it (the --out folder, or FOLDER.unconverged
+  /// beside a converged result); empty if not written.
+  std::string resultsFolder;
   double targetSpeed = 0.0;
   double halfCycleDuration = 0.0;
   /// The half cycle as solved (the NLP's trajectory, physical units): what

@@ -11,6 +11,7 @@
 
 #include "predgait/gait/gait_problem.hpp"
 #include "predgait/gait/gait_solution.hpp"
+#include "predgait/gait/results_folder.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
@@ -53,9 +54,15 @@ private:
 };
 
 /// Solves the study and writes every output into `outFolder` (see
-/// gait_output.hpp). A solve that does not converge still writes its last
-/// iterate, with converged = false in summary.json. Progress goes to `log`.
-GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log);
+/// gait_output.hpp) as one transaction (results_folder.hpp,
+/// docs/results-folder.md): the folder is checked and locked before the
+/// model is even loaded, so a bad or busy --out fails at once. A solve that
+/// does not converge still writes its last iterate, with converged = false
+/// in summary.json; beside a converged result (and without
+/// `results.overwrite`) it goes to outFolder.unconverged instead. The folder
+/// the results ended in is GaitSolution::resultsFolder. Progress goes to `log`.
+GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log,
+                          const ResultsFolderOptions& results = {});
 
 /// The derivative checker on the study's full gait NLP at its initial guess.
 solver::DerivativeCheckReport checkGaitStudyDerivatives(const GaitStudy& study, std::ostream& log);

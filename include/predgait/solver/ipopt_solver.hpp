@@ -103,8 +103,9 @@ public:
   /// Called after every iteration; return false to stop the solve (it then
   /// ends with User_Requested_Stop and keeps the last iterate).
   void setIterationCallback(std::function<bool(const IterationInfo&)> callback) { callback_ = std::move(callback); }
-  /// Stop cleanly on SIGINT during the solve (default on). A second SIGINT
-  /// kills the process as usual.
+  /// Stop cleanly on SIGINT or SIGTERM during the solve (default on): the
+  /// result keeps the last iterate, marked interrupted. A second signal
+  /// ends the process as usual.
   void setStopOnInterrupt(bool on) { stopOnInterrupt_ = on; }
 
   /// Solves from the NLP's initial guess, or from `start`.

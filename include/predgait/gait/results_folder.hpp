@@ -1,0 +1,55 @@
+#pragma once
+// A results folder written as a transaction (docs/results-folder.md).
+//
+// A run never writes into its destination DIR directly: it holds a lock
+// (DIR.lock, beside DIR), writes everything into a fresh sibling folder
+// DIR.tmp-PID-N, syncs it, and only then swaps it into place with one atomic
+// rename (renameat2 RENAME_EXCHANGE; the old contents are removed
+// afterwards). Whatever fails or is killed before that swap, DIR keeps its
+// previous contents whole. Leftover DIR.tmp-* folders of killed runs are
+// removed by the next run that takes the lock.
+#include <string>
+
+namespace predgait::gait {
+
+struct ResultsFolderOptions {
+  /// Replace a converged result even with a non-converged one. Without it a
+  /// non-converged run beside a converged result goes to DIR.unconverged.
+  bool overwrite = false;
+};
+
+class ResultsFolder {
+public:
+  /// Checks the destination and takes the lock, all before any solving:
+  /// throws predgait::Error naming the path if DIR is empty, is not a folder,
+  /// cannot be created or written, holds files that are not a predgait
+  /// result (so a mistyped --out never deletes someone's folder), or is
+  /// locked by another running process (whose PID is named).
+  ResultsFolder(std::string destination, ResultsFolderOptions options = {});
+  /// Not committed: the staging folder is removed, DIR left as it was.
+  ~ResultsFolder();
+  ResultsFolder(const ResultsFolder&) = delete;
+  ResultsFolder& operator=(const ResultsFolder&) = delete;
+
+  /// Where the run writes its files (the staging folder).
+  const std::string& staging() const { return staging_; }
+  const std::string& destination() const { return destination_; }
+
+  /// Syncs the staging folder and swaps it into place. Returns the folder
+  /// the results ended in: DIR, or DIR.unconverged when `converged` is false,
+  /// DIR holds a converged result and overwrite was not asked for.
+  std::string commit(bool converged);
+
+  /// True if `folder`/summary.json exists and says "converged": true.
+  static bool holdsConvergedResult(const std::string& folder);
+
+private:
+  std::string destination_;
+  ResultsFolderOptions options_;
+  std::string lockFile_;
+  int lockFd_ = -1;
+  std::string staging_;
+  bool committed_ = false;
+};
+
+}  // namespace predgait::gait

@@ -1,0 +1,221 @@
+#include "predgait/gait/results_folder.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "predgait/core/atomic_file.hpp"
+#include "predgait/core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace predgait::gait {
+
+namespace {
+
+std::string errnoText() { return std::strerror(errno); }
+
+// No write bit at all counts as read-only even for root, who could write
+// anyway: a folder made read-only is meant to be left alone (the MTU cache
+// follows the same rule).
+bool hasWriteBits(const fs::path& p) {
+  std::error_code ec;
+  const fs::perms perms = fs::status(p, ec).permissions();
+  return !ec && (perms & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) != fs::perms::none;
+}
+
+// What predgait writes into a results folder. A destination holding
+// anything else is not replaced: a mistyped --out (a home folder, a source
+// tree) must never be swapped away.
+bool looksLikeResult(const fs::path& entry) {
+  const std::string name = entry.filename().string();
+  if (name == "csv") return true;
+  if (name.find(".tmp.") != std::string::npos) return true;  // an older predgait's leftover
+  const std::string ext = entry.extension().string();
+  return ext == ".sto" || ext == ".mot" || ext == ".svg" || ext == ".json" || ext == ".csv";
+}
+
+void checkReplaceable(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw Error("output folder " + dir.string() + ": exists and is not a folder");
+  if (!hasWriteBits(dir)) throw Error("output folder " + dir.string() + ": is read-only");
+  if (fs::exists(dir / "summary.json", ec)) return;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
+    if (!looksLikeResult(e.path()))
+      throw Error("output folder " + dir.string() + ": holds " + e.path().filename().string() +
+                  ", which is not a predgait result; refusing to replace it (choose another folder)");
+  if (ec) throw Error("output folder " + dir.string() + ": cannot list it: " + ec.message());
+}
+
+void fsyncPath(const fs::path& p, bool directory) {
+  const int fd = ::open(p.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
+  if (fd < 0) throw Error("cannot sync " + p.string() + ": " + errnoText());
+  const int rc = ::fsync(fd);
+  const std::string why = rc != 0 ? errnoText() : "";
+  ::close(fd);
+  if (rc != 0) throw Error("cannot sync " + p.string() + ": " + why);
+}
+
+// Every file and folder of the staging tree reaches the disk before the swap,
+// so after a power loss the swapped-in folder is never missing its files.
+void fsyncTree(const fs::path& root) {
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root))
+    fsyncPath(e.path(), e.is_directory());
+  fsyncPath(root, true);
+}
+
+// Exchanges two existing paths atomically; false if the file system cannot.
+bool exchange(const fs::path& a, const fs::path& b) {
+#ifdef RENAME_EXCHANGE
+  if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) return true;
+  if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
+    throw Error("cannot move " + a.string() + " into place at " + b.string() + ": " + errnoText());
+#endif
+  return false;
+}
+
+std::string readPid(int fd) {
+  char buf[32] = {};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  std::string pid = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "";
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  return pid.empty() ? "unknown" : pid;
+}
+
+}  // namespace
+
+bool ResultsFolder::holdsConvergedResult(const std::string& folder) {
+  std::error_code ec;
+  const fs::path summary = fs::path(folder) / "summary.json";
+  if (!fs::is_regular_file(summary, ec)) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(readFile(summary.string()));
+    return j.is_object() && j.contains("converged") && j["converged"].is_boolean() && j["converged"].get<bool>();
+  } catch (const std::exception&) {
+    return false;  // unreadable: nothing worth protecting
+  }
+}
+
+ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions options) : options_(options) {
+  if (destination.empty()) throw Error("output folder: the name is empty");
+  // "out/" and "out" are one folder; its siblings (lock, staging) need a name.
+  fs::path dir = fs::absolute(fs::path(destination)).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  const std::string name = dir.filename().string();
+  if (name.empty() || name == "." || name == ".." || dir == dir.root_path())
+    throw Error("output folder " + destination + ": names no folder of its own (use a subfolder)");
+  destination_ = destination;
+  while (destination_.size() > 1 && destination_.back() == '/') destination_.pop_back();
+
+  const fs::path parent = dir.parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent, ec))
+    throw Error("output folder " + destination + ": cannot create " + parent.string() + ": " +
+                (ec ? ec.message() : std::string("not a folder")));
+  if (!hasWriteBits(parent)) throw Error("output folder " + destination + ": " + parent.string() + " is read-only");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw Error("output folder " + destination + ": exists and is not a folder");
+
+  // The lock: an flock on DIR.lock, released by the kernel when the process
+  // ends however it ends, so a killed run never leaves a lock that blocks.
+  // The file holds the PID for the message. After locking, the inode is
+  // compared with the path's: a run that unlinked the file as it finished
+  // may have let us lock a file no longer there, so retry.
+  lockFile_ = (parent / (name + ".lock")).string();
+  for (int attempt = 0;; ++attempt) {
+    const int fd = ::open(lockFile_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw Error("output folder " + destination + ": cannot create the lock file " + lockFile_ + ": " + errnoText());
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const std::string pid = readPid(fd);
+      ::close(fd);
+      throw Error("output folder " + destination + " is being written by another predgait run (PID " + pid +
+                  ", lock " + lockFile_ + "); wait for it to finish or choose another folder");
+    }
+    struct stat byFd {}, byPath {};
+    if (::fstat(fd, &byFd) == 0 && ::stat(lockFile_.c_str(), &byPath) == 0 && byFd.st_ino == byPath.st_ino &&
+        byFd.st_dev == byPath.st_dev) {
+      lockFd_ = fd;
+      break;
+    }
+    ::close(fd);
+    if (attempt > 10) throw Error("output folder " + destination + ": cannot take the lock " + lockFile_);
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(lockFd_, 0) != 0 || ::pwrite(lockFd_, pid.data(), pid.size(), 0) < 0) {
+    // The PID is only for messages; the lock holds without it.
+  }
+
+  try {
+    checkReplaceable(dir);
+    // Holding the lock, every staging folder beside DIR is a dead run's.
+    const std::string prefix = name + ".tmp-";
+    for (const fs::directory_entry& e : fs::directory_iterator(parent, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind(prefix, 0) == 0 && e.is_directory(ec)) fs::remove_all(e.path(), ec);
+    }
+    std::string tmpl = (parent / (prefix + "XXXXXX")).string();
+    if (::mkdtemp(tmpl.data()) == nullptr)
+      throw Error("output folder " + destination + ": cannot create a folder in " + parent.string() + ": " + errnoText());
+    staging_ = tmpl;
+    ::chmod(staging_.c_str(), 0755);  // mkdtemp makes it 0700; results are meant to be shared
+  } catch (...) {
+    ::unlink(lockFile_.c_str());
+    ::close(lockFd_);
+    lockFd_ = -1;
+    throw;
+  }
+}
+
+ResultsFolder::~ResultsFolder() {
+  std::error_code ec;
+  if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
+  if (lockFd_ >= 0) {
+    ::unlink(lockFile_.c_str());
+    ::close(lockFd_);
+  }
+}
+
+std::string ResultsFolder::commit(bool converged) {
+  if (committed_) throw Error("results folder " + destination_ + ": committed twice");
+  std::string target = destination_;
+  if (!converged && !options_.overwrite && holdsConvergedResult(destination_)) {
+    target = destination_ + ".unconverged";
+    checkReplaceable(target);
+  }
+  fsyncTree(staging_);
+  std::error_code ec;
+  const bool replacing = fs::exists(target, ec);
+  if (!replacing) {
+    if (std::rename(staging_.c_str(), target.c_str()) != 0)
+      throw Error("cannot move " + staging_ + " into place at " + target + ": " + errnoText());
+  } else if (!exchange(staging_, target)) {
+    // No atomic exchange on this file system: two renames, with the old
+    // contents kept under a staging name (removed by the next run) until
+    // the new folder is in place.
+    const std::string aside = staging_ + "-old";
+    if (std::rename(target.c_str(), aside.c_str()) != 0)
+      throw Error("cannot move the old " + target + " aside: " + errnoText());
+    if (std::rename(staging_.c_str(), target.c_str()) != 0) {
+      const std::string why = errnoText();
+      std::rename(aside.c_str(), target.c_str());
+      throw Error("cannot move " + staging_ + " into place at " + target + ": " + why);
+    }
+    fs::remove_all(aside, ec);
+  }
+  committed_ = true;
+  fsyncPath(fs::absolute(fs::path(target)).parent_path(), true);
+  // After the exchange the staging path holds the previous contents.
+  if (replacing) fs::remove_all(staging_, ec);
+  return target;
+}
+
+}  // namespace predgait::gait
