@@ -73,7 +73,7 @@ void fsyncTree(const fs::path& root) {
 }
 
 // Exchanges two existing paths atomically; false if the file system cannot.
-bool exchange(const fs::path& a, const fs::path& b) {
+bool swapPaths(const fs::path& a, const fs::path& b) {
 #ifdef RENAME_EXCHANGE
   if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0) return true;
   if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
@@ -197,7 +197,7 @@ std::string ResultsFolder::commit(bool converged) {
   if (!replacing) {
     if (std::rename(staging_.c_str(), target.c_str()) != 0)
       throw Error("cannot move " + staging_ + " into place at " + target + ": " + errnoText());
-  } else if (!exchange(staging_, target)) {
+  } else if (!swapPaths(staging_, target)) {
     // No atomic exchange on this file system: two renames, with the old
     // contents kept under a staging name (removed by the next run) until
     // the new folder is in place.
