@@ -175,6 +175,29 @@ TEST(IpoptSolver, SigintStopsCleanly) {
   EXPECT_EQ(now.sa_handler, SIG_DFL);
 }
 
+// A cluster scheduler ends a job with SIGTERM: like Ctrl-C, the solve stops
+// at the next iteration with the last iterate kept and marked interrupted
+// (the process is not killed: this test would not finish otherwise).
+TEST(IpoptSolver, SigtermStopsCleanlyLikeSigint) {
+  tp::MirroredPeriodic p;
+  Transcription t(p, opts());
+  solver::IpoptSolver s;
+  s.setProgressInterval(0);
+  s.setIterationCallback([&](const solver::IterationInfo& info) {
+    if (info.iteration == 3) std::raise(SIGTERM);
+    return true;
+  });
+  const solver::SolveResult r = s.solve(t);
+  EXPECT_EQ(r.status, solver::IpoptStatus::UserRequestedStop);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.iterations, 3);
+  EXPECT_EQ(r.x.size(), t.numVariables());
+  struct sigaction now {};
+  sigaction(SIGTERM, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_DFL);
+}
+
 TEST(IpoptSolver, EvaluationErrorsEndTheSolveWithAMessage) {
   tp::MirroredPeriodic p;
   Transcription t(p, opts());
