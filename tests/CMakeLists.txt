@@ -54,3 +54,8 @@ add_test(NAME install.consumer_builds_against_installed_package
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(install.consumer_builds_against_installed_package PROPERTIES LABELS "install" TIMEOUT 900)
 endif()
+
+# The command-line tests run the predgait program itself.
+if(TARGET test_cli AND TARGET predgait_cli)
+  add_dependencies(test_cli predgait_cli)
+endif()
