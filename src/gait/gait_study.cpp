@@ -379,16 +379,19 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   // First of all: a solve of hours must not be thrown away because --out
   // turns out unusable or busy at the end.
   ResultsFolder folder(outFolder, results);
+  solver::IpoptSolver ipopt;
+  for (const auto& [name, value] : study.ipoptOptions) ipopt.setOption(name, value);
+  ipopt.checkOptions();  // before the model is loaded and its muscles fitted
   GaitStudySetup setup(study, &log);
   ocp::Transcription& nlp = setup.transcription();
   log << "predgait: " << study.meshIntervals << " mesh intervals (" << ocp::toString(study.scheme) << "), "
       << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
       << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
-  solver::IpoptSolver ipopt;
-  for (const auto& [name, value] : study.ipoptOptions) ipopt.setOption(name, value);
   ipopt.setProgressInterval(study.progressInterval);
   ipopt.setProgressStream(&log);
   const solver::SolveResult result = ipopt.solve(nlp);
+  // Refused before the first iteration: there is no iterate worth writing.
+  if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);
   if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
 
   SolveSummary summary;

@@ -1,6 +1,7 @@
 #include "predgait/solver/ipopt_solver.hpp"
 
 #include <chrono>
+#include <cstdarg>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -31,6 +32,41 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Keeps Ipopt's error and warning messages (an option refused when the
+// solve starts says why only there).
+class CaptureJournal : public Ipopt::Journal {
+public:
+  CaptureJournal() : Ipopt::Journal("predgait-capture", Ipopt::J_STRONGWARNING) {}
+  std::string text;
+
+protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    if (text.size() < 4000) text += str;
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format, va_list ap) override {
+    char buf[1024];
+    std::vsnprintf(buf, sizeof buf, format, ap);
+    if (text.size() < 4000) text += buf;
+  }
+  void FlushBufferImpl() override {}
+};
+
+// Ipopt's message as one line: whitespace runs collapsed.
+std::string oneLine(const std::string& s) {
+  std::string out;
+  bool space = false;
+  for (char c : s) {
+    if (c == '\n' || c == '\r' || c == '\t' || c == ' ') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
 
 // ------------------------------------------------------- SIGINT, SIGTERM
 // SIGTERM is what a cluster scheduler sends at its time limit (and `kill`
@@ -368,23 +404,16 @@ SolveResult IpoptSolver::solveWarm(Nlp& nlp, const SolveResult& previous) {
   return r;
 }
 
-SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
-  if (start.size() != nlp.numVariables())
-    throw Error("ipopt: the starting point has " + std::to_string(start.size()) + " entries, the NLP " +
-                std::to_string(nlp.numVariables()) + " variables");
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  // Rejected options are reported by our exception, not on Ipopt's console.
-  Ipopt::SmartPtr<Ipopt::Journal> console = app->Jnlst()->GetJournal("console");
-  if (IsValid(console)) console->SetAllPrintLevels(Ipopt::J_NONE);
+int IpoptSolver::applyOptions(Ipopt::IpoptApplication& app) const {
   int printLevel = 5;  // Ipopt's default
   // Options: converted according to the type Ipopt registered for the name.
   for (const Option& o : options_) {
-    Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app->RegOptions()->GetOption(o.name);
+    Ipopt::SmartPtr<const Ipopt::RegisteredOption> reg = app.RegOptions()->GetOption(o.name);
     if (!IsValid(reg)) throw Error("ipopt: unknown option '" + o.name + "'");
     bool ok = false;
     try {
       switch (reg->Type()) {
-        case Ipopt::OT_String: ok = app->Options()->SetStringValue(o.name, o.text); break;
+        case Ipopt::OT_String: ok = app.Options()->SetStringValue(o.name, o.text); break;
         case Ipopt::OT_Integer: {
           int v;
           if (o.kind == Option::Integer) {
@@ -395,7 +424,7 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
             if (used != o.text.size() || d != static_cast<int>(d)) throw std::invalid_argument(o.text);
             v = static_cast<int>(d);
           }
-          ok = app->Options()->SetIntegerValue(o.name, v);
+          ok = app.Options()->SetIntegerValue(o.name, v);
           break;
         }
         case Ipopt::OT_Number: {
@@ -409,7 +438,7 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
             v = std::stod(o.text, &used);
             if (used != o.text.size()) throw std::invalid_argument(o.text);
           }
-          ok = app->Options()->SetNumericValue(o.name, v);
+          ok = app.Options()->SetNumericValue(o.name, v);
           break;
         }
         default: ok = false;
@@ -420,8 +449,31 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
       ok = false;
     }
     if (!ok) throw Error("ipopt: option " + describeOption(o.name, o.text) + " rejected (wrong type or value)");
-    if (o.name == "print_level") app->Options()->GetIntegerValue("print_level", printLevel, "");
+    if (o.name == "print_level") app.Options()->GetIntegerValue("print_level", printLevel, "");
   }
+  return printLevel;
+}
+
+void IpoptSolver::checkOptions() const {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::SmartPtr<Ipopt::Journal> console = app->Jnlst()->GetJournal("console");
+  if (IsValid(console)) console->SetAllPrintLevels(Ipopt::J_NONE);
+  applyOptions(*app);
+}
+
+SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
+  if (start.size() != nlp.numVariables())
+    throw Error("ipopt: the starting point has " + std::to_string(start.size()) + " entries, the NLP " +
+                std::to_string(nlp.numVariables()) + " variables");
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  // Rejected options are reported by our exception, not on Ipopt's console.
+  Ipopt::SmartPtr<Ipopt::Journal> console = app->Jnlst()->GetJournal("console");
+  if (IsValid(console)) console->SetAllPrintLevels(Ipopt::J_NONE);
+  // Ipopt's own messages (why an option is refused when the solve starts)
+  // are kept for SolveResult::error instead of being lost with the console.
+  Ipopt::SmartPtr<CaptureJournal> capture = new CaptureJournal();
+  app->Jnlst()->AddJournal(Ipopt::GetRawPtr(capture));
+  const int printLevel = applyOptions(*app);
   if (IsValid(console)) console->SetAllPrintLevels(static_cast<Ipopt::EJournalLevel>(printLevel));
 
   Context ctx;
@@ -438,6 +490,8 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
     ctx.result.status = fromIpopt(status);
     ctx.result.statusText = toString(ctx.result.status);
     ctx.result.x = start;
+    ctx.result.error = "ipopt could not start: " +
+                       (capture->text.empty() ? std::string("(no reason given)") : oneLine(capture->text));
     return ctx.result;
   }
 
@@ -458,6 +512,8 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
   r.status = fromIpopt(status);
   r.statusText = toString(r.status);
   r.converged = r.status == IpoptStatus::SolveSucceeded || r.status == IpoptStatus::SolvedToAcceptableLevel;
+  if (r.status == IpoptStatus::InvalidOption && r.error.empty())
+    r.error = "ipopt refused an option: " + (capture->text.empty() ? std::string("(no reason given)") : oneLine(capture->text));
   if (r.converged) r.interrupted = false;
   if (!ctx.finalized || r.x.size() != nlp.numVariables())
     r.x = ctx.haveLastIterate ? ctx.lastIterate : start;

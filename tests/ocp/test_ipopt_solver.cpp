@@ -198,6 +198,32 @@ TEST(IpoptSolver, SigtermStopsCleanlyLikeSigint) {
   EXPECT_EQ(now.sa_handler, SIG_DFL);
 }
 
+// A bad option value is refused naming the option, before any solve; one
+// Ipopt refuses only when the solve starts ends it at once with its reason.
+TEST(IpoptSolver, InvalidOptionValuesNameTheOption) {
+  solver::IpoptSolver s;
+  s.setOption("mu_strategy", "bogus");
+  try {
+    s.checkOptions();
+    ADD_FAILURE() << "accepted";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mu_strategy = bogus"), std::string::npos) << e.what();
+  }
+  solver::IpoptSolver negative;
+  negative.setOption("tol", "-1");
+  EXPECT_THROW(negative.checkOptions(), predgait::Error);
+
+  tp::MirroredPeriodic p;
+  Transcription t(p, opts());
+  solver::IpoptSolver hsl;  // HSL's MA57 is not part of Debian
+  hsl.setProgressInterval(0);
+  hsl.setOption("linear_solver", "ma57");
+  EXPECT_NO_THROW(hsl.checkOptions());
+  const solver::SolveResult r = hsl.solve(t);
+  EXPECT_EQ(r.status, solver::IpoptStatus::InvalidOption);
+  EXPECT_NE(r.error.find("MA57"), std::string::npos) << r.error;
+}
+
 TEST(IpoptSolver, EvaluationErrorsEndTheSolveWithAMessage) {
   tp::MirroredPeriodic p;
   Transcription t(p, opts());

@@ -80,6 +80,12 @@ struct SolveResult {
   std::string error;
 };
 
+}  // namespace predgait::solver
+namespace Ipopt {
+class IpoptApplication;
+}
+namespace predgait::solver {
+
 class IpoptSolver {
 public:
   IpoptSolver();
@@ -92,6 +98,13 @@ public:
   void setOption(const std::string& name, const char* value) { setOption(name, std::string(value)); }
   void setOption(const std::string& name, int value);
   void setOption(const std::string& name, double value);
+  /// Checks every option against Ipopt's registry now (unknown names, wrong
+  /// types, values out of range), as solve() would, so a caller can refuse
+  /// bad options before any expensive setup; throws predgait::Error naming
+  /// the option. (A choice Ipopt can only refuse when the solve starts,
+  /// such as a linear solver that is not installed, ends the solve at once
+  /// with Invalid_Option and Ipopt's reason in SolveResult::error.)
+  void checkOptions() const;
   /// The options that will be passed (defaults, then overrides), as text.
   std::vector<std::pair<std::string, std::string>> options() const;
 
@@ -125,6 +138,8 @@ private:
     double number = 0.0;
   };
   void set(Option option);
+  /// Passes options_ to `app`; returns the print_level asked for.
+  int applyOptions(Ipopt::IpoptApplication& app) const;
   std::vector<Option> options_;
   int progressInterval_ = 10;
   std::ostream* progress_ = nullptr;
