@@ -1,0 +1,88 @@
+// Every number of a problem file is checked before anything is solved:
+// type, integer overflow, doubles beyond range, ranges that would silently
+// mean something else, duplicate keys. Each error names the file and key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "predgait/core/error.hpp"
+#include "predgait/gait/gait_study.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BadNumber {
+  const char* name;
+  const char* extra;    ///< keys added to a valid problem
+  const char* key;      ///< the key the error must name
+  const char* message;  ///< a fragment of the message
+};
+
+void PrintTo(const BadNumber& b, std::ostream* os) { *os << b.name; }
+
+fs::path writeProblem(const std::string& name, const std::string& extra) {
+  const fs::path p = fs::temp_directory_path() / ("predgait_pf_" + name + "_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(p) << "{\"model\": \"planar_walker/planar_walker.urdf\", \"speed\": 1.2" << extra << "}\n";
+  return p;
+}
+
+class ProblemFileNumbers : public ::testing::TestWithParam<BadNumber> {};
+
+}  // namespace
+
+TEST_P(ProblemFileNumbers, AreRefusedNamingFileAndKey) {
+  const BadNumber& b = GetParam();
+  const fs::path p = writeProblem(b.name, b.extra);
+  try {
+    predgait::gait::readGaitStudyFile(p.string());
+    ADD_FAILURE() << b.extra << " accepted";
+  } catch (const predgait::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(p.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(std::string("\"") + b.key + "\""), std::string::npos) << what;
+    EXPECT_NE(what.find(b.message), std::string::npos) << what;
+  }
+  fs::remove(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ProblemFileNumbers,
+    ::testing::Values(
+        BadNumber{"overflow", ", \"mesh\": {\"intervals\": 4294967300}", "mesh.intervals", "out of range"},
+        BadNumber{"negative_overflow", ", \"threads\": -4294967300", "threads", "out of range"},
+        BadNumber{"huge_unsigned", ", \"progress_interval\": 18446744073709551615", "progress_interval",
+                  "out of range"},
+        BadNumber{"too_many_threads", ", \"threads\": 100000", "threads", "at most 256"},
+        BadNumber{"double_overflow", ", \"weights\": {\"motor\": 1e309}", "weights.motor", "not a usable value"},
+        BadNumber{"double_overflow_in_list", ", \"midline_goals\": [{\"link\": \"a\"}, {\"link\": \"b\", \"weight\": -1e999}]",
+                  "midline_goals[1].weight", "not a usable value"},
+        BadNumber{"duplicate_key", ", \"mesh\": {\"intervals\": 4, \"intervals\": 8}", "mesh.intervals", "appears twice"},
+        BadNumber{"duplicate_top_key", ", \"speed\": 2", "speed", "appears twice"},
+        BadNumber{"negative_tolerance", ", \"geometry\": {\"length_tolerance\": -0.003}", "geometry.length_tolerance",
+                  "must be above 0"},
+        BadNumber{"zero_moment_arm_tolerance", ", \"geometry\": {\"moment_arm_tolerance\": 0}",
+                  "geometry.moment_arm_tolerance", "must be above 0"},
+        BadNumber{"negative_exponent", ", \"weights\": {\"activation_exponent\": -3}", "weights.activation_exponent",
+                  "must be above 0"},
+        BadNumber{"zero_samples", ", \"geometry\": {\"samples\": 0}", "geometry.samples", "at least 1"},
+        BadNumber{"fractional_intervals", ", \"mesh\": {\"intervals\": 4.5}", "mesh.intervals", "whole number"},
+        BadNumber{"text_number", ", \"threads\": \"4\"", "threads", "whole number"},
+        BadNumber{"negative_progress", ", \"progress_interval\": -1", "progress_interval", "at least 0"}));
+
+// The limits do not refuse what is valid.
+TEST(ProblemFileNumbers, ValidValuesPass) {
+  const fs::path p = writeProblem("valid",
+                                  ", \"mesh\": {\"intervals\": 4}, \"threads\": 256, \"progress_interval\": 0,"
+                                  " \"weights\": {\"activation_exponent\": 2}, \"geometry\": {\"samples\": 100,"
+                                  " \"length_tolerance\": 1e-3}, \"ipopt\": {\"max_iter\": 12, \"tol\": 1e-3}");
+  const predgait::gait::GaitStudy s = predgait::gait::readGaitStudyFile(p.string());
+  EXPECT_EQ(s.meshIntervals, 4);
+  EXPECT_EQ(s.threads, 256);
+  EXPECT_EQ(s.problem.weights.activationExponent, 2.0);
+  EXPECT_EQ(s.geometry.numSamples, 100);
+  fs::remove(p);
+}
