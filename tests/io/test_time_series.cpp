@@ -64,6 +64,33 @@ TEST(TimeSeries, MalformedStorageNamesFileAndLine) {
   EXPECT_THROW(predgait::readStorageFile(f.string()), predgait::InputError);
 }
 
+// The header's own claims are checked: a duplicated label (one column
+// would be unreachable), row and column counts that disagree with the body
+// (a truncated or edited file), an inDegrees that is neither yes nor no.
+TEST(TimeSeries, HeaderClaimsAreChecked) {
+  const fs::path f = scratchDir() / "header.sto";
+  auto refused = [&](const std::string& text, int line, const std::string& fragment) {
+    std::ofstream(f) << text;
+    try {
+      predgait::readStorageFile(f.string());
+      ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const predgait::InputError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  refused("x\nendheader\ntime\tq\tu\tq\n0\t1\t2\t3\n", 3, "'q' appears twice");
+  refused("x\nnRows=3\nendheader\ntime\tq\n0\t1\n0.1\t2\n", 2, "says 3 but the file has 2 rows");
+  refused("x\nnColumns=3\nendheader\ntime\tq\n0\t1\n", 2, "says 3");
+  refused("x\nnRows=many\nendheader\ntime\tq\n0\t1\n", 2, "not a count");
+  refused("x\ninDegrees=true\nendheader\ntime\tq\n0\t1\n", 2, "yes or no");
+  // Counts that agree, and a file without counts, are read.
+  std::ofstream(f) << "x\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tq\n0\t1\n0.1\t2\n";
+  EXPECT_EQ(predgait::readStorageFile(f.string()).numRows(), 2);
+  std::ofstream(f) << "x\nendheader\ntime\tq\n0\t1\n";
+  EXPECT_EQ(predgait::readStorageFile(f.string()).numRows(), 1);
+}
+
 TEST(TimeSeries, FailedWriteLeavesTheOldFileWhole) {
   const fs::path f = scratchDir() / "keep.sto";
   predgait::writeStorageFile(f.string(), sampleTable());
