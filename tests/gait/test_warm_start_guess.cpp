@@ -1,0 +1,136 @@
+// Warm-start guesses are matched to the problem by name, and never
+// silently: unknown columns are an error, missing states a warning naming
+// each, inDegrees honoured. And predgait's own full-cycle tables have
+// strictly increasing times (no repeated row at 2T), so they read back,
+// coordinates.mot as a guess included.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "predgait/core/atomic_file.hpp"
+#include "predgait/core/error.hpp"
+#include "predgait/gait/gait_output.hpp"
+#include "predgait/gait/gait_study.hpp"
+#include "predgait/io/time_series.hpp"
+
+namespace gait = predgait::gait;
+namespace fs = std::filesystem;
+
+namespace {
+
+gait::GaitStudy tinyStudy() {
+  gait::GaitStudy s;
+  s.modelFile = "planar_walker/planar_walker.urdf";
+  s.problem.targetSpeed = 1.2;
+  s.problem.muscles.model = gait::MuscleModel::Simple;
+  s.meshIntervals = 2;
+  s.threads = 1;
+  s.progressInterval = 0;
+  s.ipoptOptions = {{"tol", "1e-2"}, {"max_iter", "40"}};
+  return s;
+}
+
+// One solve shared by the tests of this file (about a second).
+class WarmStartGuess : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    out_ = fs::temp_directory_path() / ("predgait_guess_" + std::to_string(::getpid()));
+    fs::remove_all(out_);
+    std::ostringstream log;
+    solution_ = new gait::GaitSolution(gait::runGaitStudy(tinyStudy(), out_.string(), log));
+    setup_ = new gait::GaitStudySetup(tinyStudy());
+  }
+  static void TearDownTestSuite() {
+    delete setup_;
+    delete solution_;
+    std::error_code ec;
+    fs::remove_all(out_, ec);
+    fs::remove_all(out_.string() + ".unconverged", ec);
+  }
+  static fs::path resultFolder() { return solution_->resultsFolder; }
+  static inline fs::path out_;
+  static inline gait::GaitSolution* solution_ = nullptr;
+  static inline gait::GaitStudySetup* setup_ = nullptr;
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST_F(WarmStartGuess, FullCycleTablesHaveNoRepeatedLastRow) {
+  const predgait::TimeSeriesTable q = predgait::readStorageFile((resultFolder() / "coordinates.mot").string());
+  const int N = solution_->halfCycle.numNodes();
+  ASSERT_EQ(q.numRows(), 2 * N - 1);
+  const double T = solution_->halfCycleDuration;
+  EXPECT_NEAR(q.time[q.numRows() - 1], 2 * T, 1e-9);
+  for (int r = 1; r < q.numRows(); ++r) EXPECT_GT(q.time[r], q.time[r - 1]) << "row " << r;
+  for (const char* f : {"speeds.sto", "muscles.sto", "ground_reactions.mot", "center_of_mass.sto"})
+    EXPECT_NO_THROW(predgait::readStorageFile((resultFolder() / f).string())) << f;
+}
+
+// coordinates.mot (degrees, full cycle, no speeds or controls) as a guess:
+// its first half, in radians, with the missing states named.
+TEST_F(WarmStartGuess, OwnCoordinatesMotReadsAsAGuessInRadians) {
+  std::ostringstream log;
+  const predgait::ocp::Trajectory g =
+      gait::readGaitGuess((resultFolder() / "coordinates.mot").string(), setup_->problem(), log);
+  const predgait::ocp::Trajectory& half = solution_->halfCycle;
+  ASSERT_EQ(g.numNodes(), half.numNodes());
+  EXPECT_NEAR(g.finalTime(), half.finalTime(), 1e-9);
+  const auto& names = setup_->problem().stateNames();
+  for (size_t c = 0; c < g.stateNames.size(); ++c) {
+    const int i = static_cast<int>(std::find(names.begin(), names.end(), g.stateNames[c]) - names.begin());
+    for (int n = 0; n < g.numNodes(); ++n)
+      EXPECT_NEAR(g.states(n, c), half.states(n, i), 1e-7 * (1 + std::abs(half.states(n, i)))) << g.stateNames[c];
+  }
+  EXPECT_NE(log.str().find("lacks"), std::string::npos) << log.str();
+  const std::string speed = setup_->problem().model().coordinate(0).name + "_speed";
+  EXPECT_NE(log.str().find(speed), std::string::npos) << "each missing state is named: " << log.str();
+}
+
+TEST_F(WarmStartGuess, OwnHalfCycleMatchesSilently) {
+  std::ostringstream log;
+  const predgait::ocp::Trajectory g =
+      gait::readGaitGuess((resultFolder() / "half_cycle.sto").string(), setup_->problem(), log);
+  EXPECT_EQ(g.stateNames.size(), setup_->problem().stateNames().size());
+  EXPECT_EQ(log.str(), "");
+}
+
+TEST_F(WarmStartGuess, UnknownColumnIsAnErrorNamingIt) {
+  const std::string text = predgait::readFile((resultFolder() / "half_cycle.sto").string());
+  const std::string q0 = setup_->problem().model().coordinate(0).name;
+  const fs::path bad = out_.string() + "_misspelt.sto";
+  // Misspell the first coordinate's label (tab-delimited, so only the label).
+  predgait::writeFileAtomically(bad.string(), replaced(text, "\t" + q0 + "\t", "\t" + q0 + "_typo\t"));
+  std::ostringstream log;
+  try {
+    gait::readGaitGuess(bad.string(), setup_->problem(), log);
+    ADD_FAILURE() << "accepted";
+  } catch (const predgait::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(q0 + "_typo"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
+  }
+  fs::remove(bad);
+}
+
+// inDegrees=yes is honoured: the same table in degrees gives the same guess.
+TEST_F(WarmStartGuess, InDegreesIsHonoured) {
+  const predgait::TimeSeriesTable t = predgait::readStorageFile((resultFolder() / "half_cycle.sto").string());
+  const fs::path deg = out_.string() + "_degrees.sto";
+  predgait::writeStorageFile(deg.string(), predgait::inDegrees(t, setup_->problem().model()));
+  std::ostringstream log;
+  const predgait::ocp::Trajectory a =
+      gait::readGaitGuess((resultFolder() / "half_cycle.sto").string(), setup_->problem(), log);
+  const predgait::ocp::Trajectory b = gait::readGaitGuess(deg.string(), setup_->problem(), log);
+  ASSERT_EQ(a.states.cols(), b.states.cols());
+  EXPECT_LT((a.states - b.states).cwiseAbs().maxCoeff(), 1e-7);
+  fs::remove(deg);
+}
