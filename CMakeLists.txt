@@ -15,6 +15,24 @@ option(PREDGAIT_BUILD_TESTS "Build the ctest suite" ON)
 option(PREDGAIT_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(PREDGAIT_BUILD_EXAMPLES "Build the example binaries" ON)
 
+# Memory and undefined-behaviour checking (scripts/sanitize): AddressSanitizer
+# and UndefinedBehaviorSanitizer over the library, the tests and the tools,
+# any UB report fatal so a test fails on it.
+option(PREDGAIT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets in fuzz/ (clang only; scripts/fuzz): the library is then
+# built with coverage instrumentation for the fuzzer.
+option(PREDGAIT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(PREDGAIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PREDGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PREDGAIT_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 # Installed binaries find libpredgait beside them in ../lib.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -92,6 +110,9 @@ if(PREDGAIT_BUILD_EXAMPLES)
 endif()
 if(PREDGAIT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PREDGAIT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(PREDGAIT_BUILD_TESTS)
   enable_testing()

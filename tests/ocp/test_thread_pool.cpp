@@ -83,6 +83,13 @@ TEST(ThreadPool, RefusesCountsOutsideItsRange) {
 // and throws; it used to hang or abort. Run in a child so the limit and a
 // possible hang (ended by alarm) stay out of the test process.
 TEST(ThreadPool, ThreadCreationFailureIsAClearErrorNotAHang) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves the address space the limit is made of";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer reserves the address space the limit is made of";
+#endif
+#endif
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
