@@ -161,7 +161,7 @@ public:
         {"mesh.intervals", {2, 100000, false, "mesh intervals"}},
         {"threads", {0, ThreadPool::kMaxThreads, false, "threads (0: one per core)"}},
         {"progress_interval", {0, std::numeric_limits<int>::max(), false, "iterations between progress lines"}},
-        {"geometry.samples", {1, 10000000, false, "samples per MTU"}},
+        {"geometry.samples", {1, 1000000, false, "samples per MTU"}},
         {"geometry.length_tolerance", {0, HUGE_VAL, true, "a length RMSE threshold, m"}},
         {"geometry.moment_arm_tolerance", {0, HUGE_VAL, true, "a moment-arm RMSE threshold, m"}},
         {"weights.activation_exponent", {0, HUGE_VAL, true, "the exponent of the activation term"}},
