@@ -67,8 +67,10 @@ void fsyncPath(const fs::path& p, bool directory) {
 // Every file and folder of the staging tree reaches the disk before the swap,
 // so after a power loss the swapped-in folder is never missing its files.
 void fsyncTree(const fs::path& root) {
-  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root))
-    fsyncPath(e.path(), e.is_directory());
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec))
+    fsyncPath(it->path(), it->is_directory(ec));
+  if (ec) throw Error("cannot sync " + root.string() + ": " + ec.message());
   fsyncPath(root, true);
 }
 
@@ -156,6 +158,9 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
 
   try {
     checkReplaceable(dir);
+    // Where a non-converged result would go must be usable too, known now
+    // rather than after the solve.
+    if (!options_.overwrite && holdsConvergedResult(dir.string())) checkReplaceable(dir.string() + ".unconverged");
     // Holding the lock, every staging folder beside DIR is a dead run's.
     const std::string prefix = name + ".tmp-";
     for (const fs::directory_entry& e : fs::directory_iterator(parent, ec)) {
@@ -186,6 +191,17 @@ ResultsFolder::~ResultsFolder() {
 
 std::string ResultsFolder::commit(bool converged) {
   if (committed_) throw Error("results folder " + destination_ + ": committed twice");
+  try {
+    return swapIntoPlace(converged);
+  } catch (const Error& e) {
+    // The results are complete in the staging folder: keep them there (the
+    // next run into this folder removes it) rather than lose a solve.
+    committed_ = true;
+    throw Error(std::string(e.what()) + "; the complete results are left in " + staging_);
+  }
+}
+
+std::string ResultsFolder::swapIntoPlace(bool converged) {
   std::string target = destination_;
   if (!converged && !options_.overwrite && holdsConvergedResult(destination_)) {
     target = destination_ + ".unconverged";
@@ -212,7 +228,12 @@ std::string ResultsFolder::commit(bool converged) {
     fs::remove_all(aside, ec);
   }
   committed_ = true;
-  fsyncPath(fs::absolute(fs::path(target)).parent_path(), true);
+  // The swap is done and visible; syncing the parent only makes it survive
+  // a power cut sooner, so a failure here must not report the run failed.
+  try {
+    fsyncPath(fs::absolute(fs::path(target)).parent_path(), true);
+  } catch (const Error&) {
+  }
   // After the exchange the staging path holds the previous contents.
   if (replacing) fs::remove_all(staging_, ec);
   return target;

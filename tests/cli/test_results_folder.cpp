@@ -238,3 +238,19 @@ TEST_F(ResultsFolderTest, BadOutFailsAtOnceBeforeTheSolve) {
   EXPECT_EQ(slurp(root_ / "foreign" / "notes.txt"), "mine\n");
   EXPECT_FALSE(fs::exists(root_ / "a_file.lock"));
 }
+
+// Where a non-converged result would go is checked before the solve too.
+TEST_F(ResultsFolderTest, UnusableUnconvergedFolderIsRefusedBeforeTheSolve) {
+  const fs::path out = root_ / "result";
+  fs::create_directories(out);
+  std::ofstream(out / "summary.json") << "{\"converged\": true}\n";
+  fs::create_directories(root_ / "result.unconverged");
+  std::ofstream(root_ / "result.unconverged" / "thesis.tex") << "mine\n";
+  EXPECT_THROW(predgait::gait::ResultsFolder(out.string()), predgait::Error);
+  // With --overwrite nothing goes there, so it does not matter.
+  predgait::gait::ResultsFolderOptions overwrite;
+  overwrite.overwrite = true;
+  EXPECT_NO_THROW(predgait::gait::ResultsFolder(out.string(), overwrite));
+  EXPECT_TRUE(staging().empty()) << "an uncommitted folder removes its staging folder";
+  EXPECT_EQ(slurp(root_ / "result.unconverged" / "thesis.tex"), "mine\n");
+}

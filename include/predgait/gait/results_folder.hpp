@@ -44,6 +44,7 @@ public:
   static bool holdsConvergedResult(const std::string& folder);
 
 private:
+  std::string swapIntoPlace(bool converged);
   std::string destination_;
   ResultsFolderOptions options_;
   std::string lockFile_;
