@@ -3,11 +3,14 @@
 // only passive joint torques (no muscle drive): it lands on its contact
 // spheres and folds up. Writes the coordinates (.mot, degrees), speeds and
 // contact forces (.sto, and CSV) to --out DIR.
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "predgait/core/error.hpp"
+#include "predgait/gait/results_folder.hpp"
 #include "predgait/io/time_series.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_locator.hpp"
@@ -20,7 +23,25 @@ const char* kHelp =
     "  --duration S       simulated time, s (default 0.5: the landing and the fold)\n"
     "  --drop-height M    height above standing at the start, m (default 0.02)\n"
     "  --model FILE       model file (default the shipped planar_walker)\n";
+
+// A whole finite number or a usage error (std::stod alone would end the
+// program on "--duration abc" with an uncaught exception).
+double number(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v)) {
+    std::cerr << "planar_walker_drop: " << option << ": '" << text << "' is not a number\n" << kHelp;
+    std::exit(2);
+  }
+  return v;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string out = "results/planar_walker_drop", modelFile = "planar_walker/planar_walker.urdf";
@@ -40,9 +61,9 @@ int main(int argc, char** argv) {
     } else if (a == "--out") {
       out = value();
     } else if (a == "--duration") {
-      duration = std::stod(value());
+      duration = number(a, value());
     } else if (a == "--drop-height") {
-      drop = std::stod(value());
+      drop = number(a, value());
     } else if (a == "--model") {
       modelFile = value();
     } else {
@@ -50,7 +71,14 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!(duration > 0.0)) {
+    std::cerr << "planar_walker_drop: --duration must be positive\n" << kHelp;
+    return 2;
+  }
   try {
+    // The output folder is checked and locked before the simulation and
+    // written as a whole (docs/results-folder.md).
+    predgait::gait::ResultsFolder folder(out);
     const predgait::Model model = predgait::Model::fromFile(predgait::findModelFile(modelFile));
     Eigen::VectorXd q = model.defaultCoordinates();
     const int ty = model.findCoordinate("pelvis_ty");
@@ -61,12 +89,13 @@ int main(int argc, char** argv) {
               << model.numCoordinates() << " coordinates, " << model.spec().contacts.size() << " contact spheres)\n";
     const auto result =
         predgait::simulation::simulateForward(model, q, Eigen::VectorXd::Zero(model.numCoordinates()), settings);
-    std::filesystem::create_directories(out);
-    predgait::writeStorageFile(out + "/coordinates.mot", predgait::inDegrees(result.coordinates, model));
-    predgait::writeStorageFile(out + "/speeds.sto", predgait::inDegrees(result.speeds, model));
-    predgait::writeStorageFile(out + "/contact_forces.sto", result.contactForces);
-    predgait::writeCsvFile(out + "/coordinates.csv", result.coordinates);
-    predgait::writeCsvFile(out + "/contact_forces.csv", result.contactForces);
+    const std::string dir = folder.staging();
+    predgait::writeStorageFile(dir + "/coordinates.mot", predgait::inDegrees(result.coordinates, model));
+    predgait::writeStorageFile(dir + "/speeds.sto", predgait::inDegrees(result.speeds, model));
+    predgait::writeStorageFile(dir + "/contact_forces.sto", result.contactForces);
+    predgait::writeCsvFile(dir + "/coordinates.csv", result.coordinates);
+    predgait::writeCsvFile(dir + "/contact_forces.csv", result.contactForces);
+    folder.commit(true);  // a forward simulation has nothing to converge
 
     const double weight = model.totalMass() * model.spec().gravity.norm();
     double peak = 0.0;

@@ -4,6 +4,7 @@
 // converges; the last converged speed is the maximum (the seed study found
 // 3.4 m/s). Each speed's outputs go to OUT/speed_<v>/, and OUT/max_speed.json
 // lists every step.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +29,27 @@ const char* kHelp =
     "  --max-iter N    Ipopt iterations allowed per speed (default 10000, the framework's)\n"
     "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n"
     "  --quiet         no progress lines\n";
+
+// The whole text must be the number: std::stod("1.5x") alone is 1.5, and
+// std::stoi("4.5") is 4, both silently.
+double number(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw predgait::Error(option + ": '" + text + "' is not a number");
+  return v;
+}
+int wholeNumber(const std::string& option, const std::string& text) {
+  const double v = number(option, text);
+  if (!(std::abs(v) <= 2147483647.0) || v != std::trunc(v))
+    throw predgait::Error(option + ": '" + text + "' is not a whole number");
+  return static_cast<int>(v);
+}
 }
 
 int main(int argc, char** argv) {
@@ -48,11 +70,11 @@ int main(int argc, char** argv) {
         std::cout << kHelp;
         return 0;
       } else if (a == "--out") out = value();
-      else if (a == "--start") start = std::stod(value());
-      else if (a == "--step") step = std::stod(value());
-      else if (a == "--limit") limit = std::stod(value());
-      else if (a == "--intervals") study.meshIntervals = std::stoi(value());
-      else if (a == "--max-iter") study.ipoptOptions.push_back({"max_iter", value()});
+      else if (a == "--start") start = number(a, value());
+      else if (a == "--step") step = number(a, value());
+      else if (a == "--limit") limit = number(a, value());
+      else if (a == "--intervals") study.meshIntervals = wholeNumber(a, value());
+      else if (a == "--max-iter") study.ipoptOptions.push_back({"max_iter", std::to_string(wholeNumber(a, value()))});
       else if (a == "--guess") lastGuess = value();
       else if (a == "--quiet") study.progressInterval = 0;
       else throw predgait::Error("unknown option " + a);
