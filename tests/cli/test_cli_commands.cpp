@@ -77,3 +77,43 @@ TEST(Cli, SigtermedSolveWritesItsLastIterate) {
   EXPECT_NE(p.out().find("interrupted"), std::string::npos) << p.out();
   fs::remove_all(d);
 }
+
+// The examples' number options: a non-number is a usage error (exit 2), not
+// an abort on an uncaught exception, and never silently truncated.
+TEST(Cli, ExamplesRefuseNonNumbers) {
+  const fs::path d = scratch("example_numbers");
+  const struct {
+    const char* program;
+    std::vector<std::string> args;
+  } cases[] = {
+      {"planar_walker_drop", {"--duration", "abc"}},
+      {"planar_walker_drop", {"--drop-height", "0.02m"}},
+      {"tinamou_max_speed", {"--intervals", "4.5"}},
+      {"tinamou_max_speed", {"--start", "1.5x"}},
+      {"tinamou_max_speed", {"--max-iter", "1e12"}},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--out", (d / "out").string()});
+    CliProcess p(args, d / "log", predgait::testing::exampleBinary(c.program));
+    EXPECT_EQ(p.wait(), 2) << c.program << " " << c.args[0] << " " << c.args[1] << ": " << p.err();
+    EXPECT_NE(p.err().find(c.args[1]), std::string::npos) << p.err();
+  }
+  EXPECT_FALSE(fs::exists(d / "out")) << "nothing written";
+  fs::remove_all(d);
+}
+
+// The forward-simulation example writes its folder as a whole too: a rerun
+// leaves no file of the earlier run.
+TEST(Cli, DropExampleReplacesItsFolderWhole) {
+  const fs::path d = scratch("drop");
+  const std::string drop = predgait::testing::exampleBinary("planar_walker_drop");
+  CliProcess first({"--duration", "0.02", "--out", (d / "out").string()}, d / "log", drop);
+  ASSERT_EQ(first.wait(), 0) << first.err();
+  std::ofstream(d / "out" / "stale.sto") << "old\n";
+  CliProcess second({"--duration", "0.02", "--out", (d / "out").string()}, d / "log", drop);
+  ASSERT_EQ(second.wait(), 0) << second.err();
+  EXPECT_TRUE(fs::exists(d / "out" / "coordinates.mot"));
+  EXPECT_FALSE(fs::exists(d / "out" / "stale.sto"));
+  fs::remove_all(d);
+}

@@ -23,6 +23,12 @@ inline std::string predgaitBinary() {
   return std::string(dir ? dir : ".") + "/predgait";
 }
 
+/// An example program, built in examples/ of the build tree.
+inline std::string exampleBinary(const std::string& name) {
+  const char* dir = std::getenv("PREDGAIT_BINARY_DIR");
+  return std::string(dir ? dir : ".") + "/examples/" + name;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream ss;
@@ -33,7 +39,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 /// A started predgait process; its stdout and stderr go to files.
 class CliProcess {
 public:
-  CliProcess(const std::vector<std::string>& args, const std::filesystem::path& logBase)
+  CliProcess(const std::vector<std::string>& args, const std::filesystem::path& logBase,
+             const std::string& program = predgaitBinary())
       : out_(logBase.string() + ".out"), err_(logBase.string() + ".err") {
     start_ = std::chrono::steady_clock::now();
     pid_ = ::fork();
@@ -43,7 +50,7 @@ public:
       if (o < 0 || e < 0) ::_exit(127);
       ::dup2(o, 1);
       ::dup2(e, 2);
-      std::vector<std::string> all{predgaitBinary()};
+      std::vector<std::string> all{program};
       all.insert(all.end(), args.begin(), args.end());
       std::vector<char*> argv;
       for (std::string& a : all) argv.push_back(a.data());
