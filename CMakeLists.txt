@@ -25,6 +25,14 @@ option(PREDGAIT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(PREDGAIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Simbody's row views of a Mat trip the object-size check in Simbody's own
+  # headers (cmake/sanitize-ignorelist.txt says why): clang can leave those
+  # headers out; gcc cannot, so there the object-size check is off.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/sanitize-ignorelist.txt)
+  else()
+    add_compile_options(-fno-sanitize=object-size)
+  endif()
 endif()
 if(PREDGAIT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
