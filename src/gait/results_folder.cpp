@@ -31,27 +31,22 @@ bool hasWriteBits(const fs::path& p) {
   return !ec && (perms & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) != fs::perms::none;
 }
 
-// What predgait writes into a results folder. A destination holding
-// anything else is not replaced: a mistyped --out (a home folder, a source
-// tree) must never be swapped away.
-bool looksLikeResult(const fs::path& entry) {
-  const std::string name = entry.filename().string();
-  if (name == "csv") return true;
-  if (name.find(".tmp.") != std::string::npos) return true;  // an older predgait's leftover
-  const std::string ext = entry.extension().string();
-  return ext == ".sto" || ext == ".mot" || ext == ".svg" || ext == ".json" || ext == ".csv";
-}
+// Every folder a ResultsFolder commits carries this file: what makes a
+// folder predgait's to replace. Anything else (a folder of the user's own
+// .mot data, the folder of the problem file: a mistyped --out) is refused.
+constexpr const char* kMarker = ".predgait-results";
 
 void checkReplaceable(const fs::path& dir) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return;
   if (!fs::is_directory(dir, ec)) throw Error("output folder " + dir.string() + ": exists and is not a folder");
   if (!hasWriteBits(dir)) throw Error("output folder " + dir.string() + ": is read-only");
-  if (fs::exists(dir / "summary.json", ec)) return;
+  // summary.json: a result of a predgait from before the marker.
+  if (fs::exists(dir / kMarker, ec) || fs::exists(dir / "summary.json", ec)) return;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
-    if (!looksLikeResult(e.path()))
-      throw Error("output folder " + dir.string() + ": holds " + e.path().filename().string() +
-                  ", which is not a predgait result; refusing to replace it (choose another folder)");
+    throw Error("output folder " + dir.string() + ": holds " + e.path().filename().string() +
+                " but is not a predgait results folder (no " + kMarker +
+                "); refusing to replace it (choose another folder, or empty it)");
   if (ec) throw Error("output folder " + dir.string() + ": cannot list it: " + ec.message());
 }
 
@@ -207,6 +202,8 @@ std::string ResultsFolder::swapIntoPlace(bool converged) {
     target = destination_ + ".unconverged";
     checkReplaceable(target);
   }
+  writeFileAtomically(staging_ + "/" + kMarker,
+                      "A predgait results folder: replaced whole by the next run into it (docs/results-folder.md).\n");
   fsyncTree(staging_);
   std::error_code ec;
   const bool replacing = fs::exists(target, ec);

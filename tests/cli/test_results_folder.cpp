@@ -217,6 +217,8 @@ TEST_F(ResultsFolderTest, BadOutFailsAtOnceBeforeTheSolve) {
   fs::permissions(root_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
   fs::create_directories(root_ / "foreign");
   std::ofstream(root_ / "foreign" / "notes.txt") << "mine\n";
+  fs::create_directories(root_ / "data");
+  std::ofstream(root_ / "data" / "walk.mot") << "experimental\n";  // looks like a result, is not one
   const struct {
     std::string out, message;
   } cases[] = {
@@ -224,7 +226,9 @@ TEST_F(ResultsFolderTest, BadOutFailsAtOnceBeforeTheSolve) {
       {"/proc/x", "/proc"},
       {"", "the name is empty"},
       {(root_ / "ro" / "x").string(), "is read-only"},
-      {(root_ / "foreign").string(), "notes.txt, which is not a predgait result"},
+      {(root_ / "foreign").string(), "holds notes.txt but is not a predgait results folder"},
+      {(root_ / "data").string(), "holds walk.mot but is not a predgait results folder"},
+      {root_.string(), "is not a predgait results folder"},  // the problem file's own folder
       {"/", "names no folder of its own"},
   };
   for (const auto& c : cases) {
@@ -236,6 +240,7 @@ TEST_F(ResultsFolderTest, BadOutFailsAtOnceBeforeTheSolve) {
     EXPECT_EQ(err.find("predgait: model"), std::string::npos) << c.out << ": the solve was set up: " << err;
   }
   EXPECT_EQ(slurp(root_ / "foreign" / "notes.txt"), "mine\n");
+  EXPECT_EQ(slurp(root_ / "data" / "walk.mot"), "experimental\n");
   EXPECT_FALSE(fs::exists(root_ / "a_file.lock"));
 }
 
