@@ -15,6 +15,32 @@ option(PREDGAIT_BUILD_TESTS "Build the ctest suite" ON)
 option(PREDGAIT_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(PREDGAIT_BUILD_EXAMPLES "Build the example binaries" ON)
 
+# Memory and undefined-behaviour checking (scripts/sanitize): AddressSanitizer
+# and UndefinedBehaviorSanitizer over the library, the tests and the tools,
+# any UB report fatal so a test fails on it.
+option(PREDGAIT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets in fuzz/ (clang only; scripts/fuzz): the library is then
+# built with coverage instrumentation for the fuzzer.
+option(PREDGAIT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(PREDGAIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Simbody's row views of a Mat trip the object-size check in Simbody's own
+  # headers (cmake/sanitize-ignorelist.txt says why): clang can leave those
+  # headers out; gcc cannot, so there the object-size check is off.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/sanitize-ignorelist.txt)
+  else()
+    add_compile_options(-fno-sanitize=object-size)
+  endif()
+endif()
+if(PREDGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PREDGAIT_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 # Installed binaries find libpredgait beside them in ../lib.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -62,7 +88,11 @@ function(predgait_concept name)
     list(APPEND deps predgait_${dep})
   endforeach()
   target_link_libraries(predgait_${name} PUBLIC ${deps} Eigen3::Eigen ${C_PUBLIC} PRIVATE ${C_PRIVATE})
-  target_link_options(predgait_${name} PRIVATE -Wl,--no-undefined)
+  # (Not with sanitizers or the fuzzer: clang leaves their runtimes to the
+  # executable, so a shared library has undefined symbols by design.)
+  if(NOT PREDGAIT_SANITIZE AND NOT PREDGAIT_FUZZ)
+    target_link_options(predgait_${name} PRIVATE -Wl,--no-undefined)
+  endif()
   target_compile_options(predgait_${name} PRIVATE -Wall -Wextra)
   set_target_properties(predgait_${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   set(PREDGAIT_CONCEPTS ${PREDGAIT_CONCEPTS} predgait_${name} PARENT_SCOPE)
@@ -146,6 +176,9 @@ if(PREDGAIT_BUILD_EXAMPLES)
 endif()
 if(PREDGAIT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PREDGAIT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(PREDGAIT_BUILD_TESTS)
   enable_testing()

@@ -64,3 +64,11 @@ if(NOT PREDGAIT_ONLY)
     set_tests_properties(gait.cli_check_derivatives_${problem} PROPERTIES LABELS "gait" TIMEOUT 300)
   endforeach()
 endif()
+
+# The command-line tests run the predgait program itself.
+if(TARGET test_cli AND TARGET predgait_cli)
+  add_dependencies(test_cli predgait_cli)
+endif()
+if(TARGET test_cli AND TARGET planar_walker_drop AND TARGET tinamou_max_speed)
+  add_dependencies(test_cli planar_walker_drop tinamou_max_speed)
+endif()
