@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "predgait_support/study_command.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/gait/results_folder.hpp"
 #include "predgait/io/time_series.hpp"
@@ -24,21 +25,14 @@ const char* kHelp =
     "  --drop-height M    height above standing at the start, m (default 0.02)\n"
     "  --model FILE       model file (default the shipped planar_walker)\n";
 
-// A whole finite number or a usage error (std::stod alone would end the
-// program on "--duration abc" with an uncaught exception).
+// A number or a usage error (exit 2 with the help, never an uncaught exception).
 double number(const std::string& option, const std::string& text) {
-  size_t used = 0;
-  double v = 0.0;
   try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) {
-    std::cerr << "planar_walker_drop: " << option << ": '" << text << "' is not a number\n" << kHelp;
+    return predgait::gait::parseNumber(option, text);
+  } catch (const predgait::Error& e) {
+    std::cerr << "planar_walker_drop: " << e.what() << "\n" << kHelp;
     std::exit(2);
   }
-  return v;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/gait/gait_study.hpp"
+#include "predgait_support/study_command.hpp"
 
 namespace {
 const char* kHelp =
@@ -29,28 +30,7 @@ const char* kHelp =
     "  --max-iter N    Ipopt iterations allowed per speed (default 10000, the framework's)\n"
     "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n"
     "  --quiet         no progress lines\n";
-
-// The whole text must be the number: std::stod("1.5x") alone is 1.5, and
-// std::stoi("4.5") is 4, both silently.
-double number(const std::string& option, const std::string& text) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw predgait::Error(option + ": '" + text + "' is not a number");
-  return v;
-}
-int wholeNumber(const std::string& option, const std::string& text) {
-  const double v = number(option, text);
-  if (!(std::abs(v) <= 2147483647.0) || v != std::trunc(v))
-    throw predgait::Error(option + ": '" + text + "' is not a whole number");
-  return static_cast<int>(v);
-}
-}
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string out = "results/tinamou_max_speed";
@@ -70,11 +50,11 @@ int main(int argc, char** argv) {
         std::cout << kHelp;
         return 0;
       } else if (a == "--out") out = value();
-      else if (a == "--start") start = number(a, value());
-      else if (a == "--step") step = number(a, value());
-      else if (a == "--limit") limit = number(a, value());
-      else if (a == "--intervals") study.meshIntervals = wholeNumber(a, value());
-      else if (a == "--max-iter") study.ipoptOptions.push_back({"max_iter", std::to_string(wholeNumber(a, value()))});
+      else if (a == "--start") start = predgait::gait::parseNumber(a, value());
+      else if (a == "--step") step = predgait::gait::parseNumber(a, value());
+      else if (a == "--limit") limit = predgait::gait::parseNumber(a, value());
+      else if (a == "--intervals") study.meshIntervals = predgait::gait::parseWholeNumber(a, value());
+      else if (a == "--max-iter") study.ipoptOptions.push_back({"max_iter", std::to_string(predgait::gait::parseWholeNumber(a, value()))});
       else if (a == "--guess") lastGuess = value();
       else if (a == "--quiet") study.progressInterval = 0;
       else throw predgait::Error("unknown option " + a);

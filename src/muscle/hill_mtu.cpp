@@ -6,6 +6,35 @@
 
 namespace predgait::muscle {
 
+namespace {
+
+// The fibre at constant thickness w = l_opt sin(alpha_opt), from its
+// projection x on the MTU line and that projection's rate y = dx/dt:
+// l_M = sqrt(x^2 + w^2), cos(alpha) = x / l_M, and (differentiating
+// l_M^2 = x^2 + w^2 in time) v_M = cos(alpha) y; with the curves there.
+// Shared by the compliant and rigid tendons and by the fibre state.
+struct FiberGeometry {
+  double lM, cosA, dcosA_dx, vM, lMn, vMn;
+  CurveValue fL, fV, fPE;
+};
+FiberGeometry fiberGeometry(const HillMtuParameters& p, double x, double y) {
+  const double lopt = p.optimalFiberLength;
+  const double w = lopt * std::sin(p.pennationAngleAtOptimal);
+  FiberGeometry f;
+  f.lM = std::sqrt(x * x + w * w);
+  f.cosA = x / f.lM;
+  f.dcosA_dx = w * w / (f.lM * f.lM * f.lM);
+  f.vM = y * f.cosA;
+  f.lMn = f.lM / lopt;
+  f.vMn = f.vM / (p.maxContractionVelocity * lopt);
+  f.fL = activeForceLength(f.lMn);
+  f.fV = forceVelocity(f.vMn);
+  f.fPE = passiveForceLength(f.lMn, p.passive);
+  return f;
+}
+
+}  // namespace
+
 void evaluateHillMtu(const HillMtuParameters& p, const HillMtuInput& in, HillMtuOutput& out) {
   const double lopt = p.optimalFiberLength;
   const double lts = p.tendonSlackLength;
@@ -25,20 +54,11 @@ void evaluateHillMtu(const HillMtuParameters& p, const HillMtuInput& in, HillMtu
 
   // Fibre at constant thickness w: the fibre's projection on the MTU line is
   // x = l_MT - l_T, so l_M = sqrt(x^2 + w^2) and cos(alpha) = x / l_M.
-  const double w = lopt * std::sin(p.pennationAngleAtOptimal);
   const double x = in.length - lT;
-  const double lM = std::sqrt(x * x + w * w);
-  const double cosA = x / lM;
-  const double dcosA_dx = w * w / (lM * lM * lM);
-  // Differentiating l_M^2 = x^2 + w^2 in time gives v_M = cos(alpha) dx/dt.
   const double y = in.lengtheningSpeed - vT;
-  const double vM = y * cosA;
-
-  const double lMn = lM / lopt;
-  const double vMn = vM / vscale;
-  const CurveValue fL = activeForceLength(lMn);
-  const CurveValue fV = forceVelocity(vMn);
-  const CurveValue fPE = passiveForceLength(lMn, p.passive);
+  const FiberGeometry f = fiberGeometry(p, x, y);
+  const double lM = f.lM, cosA = f.cosA, dcosA_dx = f.dcosA_dx, vM = f.vM, lMn = f.lMn, vMn = f.vMn;
+  const CurveValue fL = f.fL, fV = f.fV, fPE = f.fPE;
   const double a = in.activation;
   const double beta = p.fiberDamping;
 
@@ -86,16 +106,9 @@ void evaluateRigidTendonMtu(const HillMtuParameters& p, double length, double le
   const double vscale = p.maxContractionVelocity * lopt;
   // The fibre's projection on the MTU line is x = l_MT - l_ts; constant
   // thickness w as in the compliant case.
-  const double w = lopt * std::sin(p.pennationAngleAtOptimal);
-  const double x = length - p.tendonSlackLength;
-  const double lM = std::sqrt(x * x + w * w);
-  const double cosA = x / lM;
-  const double dcosA_dx = w * w / (lM * lM * lM);
-  const double vM = lengtheningSpeed * cosA;
-  const double lMn = lM / lopt, vMn = vM / vscale;
-  const CurveValue fL = activeForceLength(lMn);
-  const CurveValue fV = forceVelocity(vMn);
-  const CurveValue fPE = passiveForceLength(lMn, p.passive);
+  const FiberGeometry f = fiberGeometry(p, length - p.tendonSlackLength, lengtheningSpeed);
+  const double lM = f.lM, cosA = f.cosA, dcosA_dx = f.dcosA_dx, vM = f.vM, lMn = f.lMn, vMn = f.vMn;
+  const CurveValue fL = f.fL, fV = f.fV, fPE = f.fPE;
   const double a = activation, beta = p.fiberDamping, Fmax = p.maxIsometricForce;
   const double fiber = a * fL.value * fV.value + fPE.value + beta * vMn;
   const double dfiber_dlMn = a * fL.derivative * fV.value + fPE.derivative;
@@ -127,16 +140,9 @@ void fiberStateFromProjection(const HillMtuParameters& p, double x, double y, do
   const double lopt = p.optimalFiberLength;
   const double vscale = p.maxContractionVelocity * lopt;
   const double Fmax = p.maxIsometricForce;
-  const double w = lopt * std::sin(p.pennationAngleAtOptimal);
-  const double lM = std::sqrt(x * x + w * w);
-  const double cosA = x / lM;
-  const double dcosA_dx = w * w / (lM * lM * lM);
-  const double vM = y * cosA;
-  const double lMn = lM / lopt;
-  const double vMn = vM / vscale;
-  const CurveValue fL = activeForceLength(lMn);
-  const CurveValue fV = forceVelocity(vMn);
-  const CurveValue fPE = passiveForceLength(lMn, p.passive);
+  const FiberGeometry f = fiberGeometry(p, x, y);
+  const double lM = f.lM, cosA = f.cosA, dcosA_dx = f.dcosA_dx, vM = f.vM, lMn = f.lMn;
+  const CurveValue fL = f.fL, fV = f.fV, fPE = f.fPE;
   const double a = activation;
 
   out.fiberLength = lM;

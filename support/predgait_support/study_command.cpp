@@ -32,6 +32,8 @@ std::string usage(const StudyCommand& c) {
   return os.str();
 }
 
+}  // namespace
+
 double parseNumber(const std::string& option, const std::string& text) {
   size_t used = 0;
   double v = 0.0;
@@ -40,19 +42,18 @@ double parseNumber(const std::string& option, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size()) throw Error(option + ": '" + text + "' is not a number");
+  // The whole text, finite: std::stod("1.5x") alone is 1.5, and "inf" reads.
+  if (used == 0 || used != text.size() || !std::isfinite(v)) throw Error(option + ": '" + text + "' is not a number");
   return v;
 }
 
-int parseInt(const std::string& option, const std::string& text) {
+int parseWholeNumber(const std::string& option, const std::string& text) {
   const double v = parseNumber(option, text);
   // Range first: casting a double beyond int's range is undefined behaviour.
   if (!(std::abs(v) <= 2147483647.0) || v != std::trunc(v))
     throw Error(option + ": '" + text + "' is not a whole number in int range");
   return static_cast<int>(v);
 }
-
-}  // namespace
 
 int runStudyCommand(StudyCommand c, int argc, char** argv) {
   std::string out = c.defaultOut;
@@ -72,7 +73,7 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
       } else if (a == "--speed") {
         c.study.problem.targetSpeed = parseNumber(a, value());
       } else if (a == "--intervals") {
-        c.study.meshIntervals = parseInt(a, value());
+        c.study.meshIntervals = parseWholeNumber(a, value());
       } else if (a == "--scheme") {
         c.study.scheme = ocp::schemeFromString(value());
       } else if (a == "--muscle-model") {
@@ -83,9 +84,9 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
       } else if (a == "--guess") {
         c.study.initialGuess = value();
       } else if (a == "--threads") {
-        c.study.threads = parseInt(a, value());
+        c.study.threads = parseWholeNumber(a, value());
       } else if (a == "--max-iter") {
-        c.study.ipoptOptions.push_back({"max_iter", std::to_string(parseInt(a, value()))});
+        c.study.ipoptOptions.push_back({"max_iter", std::to_string(parseWholeNumber(a, value()))});
       } else if (a == "--tol") {
         c.study.ipoptOptions.push_back({"tol", value()});
       } else if (a == "--ipopt") {

@@ -21,4 +21,10 @@ struct StudyCommand {
 /// --tol X, --ipopt NAME=VALUE (repeatable), --quiet, --help.
 int runStudyCommand(StudyCommand command, int argc, char** argv);
 
+/// A command-line option's number: the whole text, finite, else
+/// predgait::Error naming the option ("--speed: '1.5x' is not a number").
+double parseNumber(const std::string& option, const std::string& text);
+/// The same for a whole number within int's range.
+int parseWholeNumber(const std::string& option, const std::string& text);
+
 }  // namespace predgait::gait

@@ -264,7 +264,9 @@ TEST(Goals, MetabolicEnergyEqualsTheElementSummedByHand) {
     predgait::muscle::MtuGeometry g;
     predgait::muscle::evaluateMtuGeometry(mu.polynomial, qs, vs, g);
     const double a = x[problem.activationState(i)], adot = u[problem.activationRateControl(i)];
-    const double e = adot >= 0 ? a + mu.timeConstants.activation * adot : a + mu.timeConstants.deactivation * adot;
+    // e = a + tau(adot) adot, the time constants blended by tanh(100 adot).
+    const double ta = mu.timeConstants.activation, td = mu.timeConstants.deactivation;
+    const double e = a + (td + (ta - td) * 0.5 * (1.0 + std::tanh(100.0 * adot))) * adot;
     predgait::muscle::HillMtuInput hi{g.length, g.lengtheningSpeed, a, x[problem.tendonState(i)], 0.0};
     predgait::muscle::MetabolicRateHill r;
     predgait::muscle::metabolicRateHill(mu.hill, predgait::muscle::MetabolicParameters(), hi, e, r);

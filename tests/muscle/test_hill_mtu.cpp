@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_hill_mtu.hpp"
+
 #include "predgait/model/force_element_parameters.hpp"
 #include "predgait/model/model_spec.hpp"
 #include "predgait/muscle/hill_mtu.hpp"
@@ -22,34 +24,6 @@ constexpr double kStep = 1e-6;
 
 namespace {
 
-pm::HillMtuParameters randomParameters(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  pm::HillMtuParameters p;
-  p.maxIsometricForce = 50.0 + 1500.0 * u(rng);
-  p.optimalFiberLength = 0.01 + 0.1 * u(rng);
-  p.tendonSlackLength = 0.02 + 0.3 * u(rng);
-  p.pennationAngleAtOptimal = 0.45 * u(rng);
-  p.maxContractionVelocity = 10.0;
-  p.fiberDamping = 0.01 + 0.05 * u(rng);
-  p.tendon = pm::TendonCurve::make(20.0 + 30.0 * u(rng));
-  return p;
-}
-
-// An input with fibre length near optimal and moderate speeds.
-pm::HillMtuInput randomInput(const pm::HillMtuParameters& p, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  pm::HillMtuInput in;
-  in.normTendonForce = 0.02 + 1.5 * u(rng);
-  const double lT = p.tendonSlackLength * pm::tendonForceLengthInverse(in.normTendonForce, p.tendon).value;
-  const double w = p.optimalFiberLength * std::sin(p.pennationAngleAtOptimal);
-  const double lM = p.optimalFiberLength * (0.5 + 1.0 * u(rng));
-  in.length = lT + std::sqrt(std::max(lM * lM - w * w, 1e-6 * p.optimalFiberLength));
-  in.lengtheningSpeed = (2.0 * u(rng) - 1.0) * 0.5 * p.maxContractionVelocity * p.optimalFiberLength;
-  in.activation = u(rng);
-  in.normTendonForceRate = (2.0 * u(rng) - 1.0) * 10.0;
-  return in;
-}
-
 Eigen::VectorXd toVector(const pm::HillMtuInput& in) {
   Eigen::VectorXd x(5);
   x << in.length, in.lengtheningSpeed, in.activation, in.normTendonForce, in.normTendonForceRate;
@@ -65,8 +39,8 @@ pm::HillMtuInput fromVector(const Eigen::VectorXd& x) {
 TEST(HillMtu, ResidualPartialsMatchCentralDifferences) {
   std::mt19937 rng(42);
   for (int i = 0; i < 300; ++i) {
-    const pm::HillMtuParameters p = randomParameters(rng);
-    const pm::HillMtuInput in = randomInput(p, rng);
+    const pm::HillMtuParameters p = predgait::testing::randomHillParameters(rng);
+    const pm::HillMtuInput in = predgait::testing::randomHillInput(p, rng);
     pm::HillMtuOutput out;
     pm::evaluateHillMtu(p, in, out);
     Eigen::MatrixXd exact(2, 5);
@@ -116,8 +90,8 @@ TEST(HillMtu, FiberVelocityIsTheTimeDerivativeOfFiberLength) {
   // v_T must be the time derivatives of the reported l_M and l_T.
   std::mt19937 rng(3);
   for (int i = 0; i < 50; ++i) {
-    const pm::HillMtuParameters p = randomParameters(rng);
-    const pm::HillMtuInput in = randomInput(p, rng);
+    const pm::HillMtuParameters p = predgait::testing::randomHillParameters(rng);
+    const pm::HillMtuInput in = predgait::testing::randomHillInput(p, rng);
     const double h = 1e-6;
     auto at = [&](double t) {
       pm::HillMtuInput s = in;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_hill_mtu.hpp"
+
 #include "predgait/muscle/activation_dynamics.hpp"
 #include "predgait/muscle/hill_mtu.hpp"
 #include "predgait/muscle/metabolic_energy.hpp"
@@ -119,34 +121,6 @@ pm::MetabolicInput randomMetabolicInput(std::mt19937& rng) {
   in.activeForceLengthMultiplier = u(rng);
   in.activeFiberForce = in.maxIsometricForce * in.activation * in.activeForceLengthMultiplier * 1.8 * u(rng);
   in.passiveFiberForce = in.maxIsometricForce * 0.3 * u(rng);
-  return in;
-}
-
-// -------------------------------------------------------------- Hill
-pm::HillMtuParameters randomMtuParameters(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  pm::HillMtuParameters p;
-  p.maxIsometricForce = 50.0 + 1500.0 * u(rng);
-  p.optimalFiberLength = 0.01 + 0.1 * u(rng);
-  p.tendonSlackLength = 0.02 + 0.3 * u(rng);
-  p.pennationAngleAtOptimal = 0.45 * u(rng);
-  p.fiberDamping = 0.01 + 0.05 * u(rng);
-  p.tendon = pm::TendonCurve::make(20.0 + 30.0 * u(rng));
-  return p;
-}
-
-// Fibre length 0.5-1.5 l_opt, fibre speeds up to half v_max.
-pm::HillMtuInput randomMtuInput(const pm::HillMtuParameters& p, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  pm::HillMtuInput in;
-  in.normTendonForce = 0.02 + 1.5 * u(rng);
-  const double lT = p.tendonSlackLength * pm::tendonForceLengthInverse(in.normTendonForce, p.tendon).value;
-  const double w = p.optimalFiberLength * std::sin(p.pennationAngleAtOptimal);
-  const double lM = p.optimalFiberLength * (0.5 + 1.0 * u(rng));
-  in.length = lT + std::sqrt(std::max(lM * lM - w * w, 1e-6 * p.optimalFiberLength));
-  in.lengtheningSpeed = (2.0 * u(rng) - 1.0) * 0.5 * p.maxContractionVelocity * p.optimalFiberLength;
-  in.activation = u(rng);
-  in.normTendonForceRate = (2.0 * u(rng) - 1.0) * 10.0;
   return in;
 }
 
@@ -450,8 +424,8 @@ TEST(MetabolicEnergy, MuscleMassFromPcsaDensityAndOptimalLength) {
 TEST(HillMtuFiberState, CompliantPartialsMatchCentralDifferences) {
   std::mt19937 rng(19);
   for (int i = 0; i < 300; ++i) {
-    const pm::HillMtuParameters p = randomMtuParameters(rng);
-    const pm::HillMtuInput in = randomMtuInput(p, rng);
+    const pm::HillMtuParameters p = predgait::testing::randomHillParameters(rng);
+    const pm::HillMtuInput in = predgait::testing::randomHillInput(p, rng);
     pm::HillMtuFiberState s;
     pm::evaluateHillMtuFiberState(p, in, s);
     auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
@@ -469,8 +443,8 @@ TEST(HillMtuFiberState, CompliantPartialsMatchCentralDifferences) {
 TEST(HillMtuFiberState, CompliantStateEqualsEvaluateHillMtu) {
   std::mt19937 rng(23);
   for (int i = 0; i < 50; ++i) {
-    const pm::HillMtuParameters p = randomMtuParameters(rng);
-    const pm::HillMtuInput in = randomMtuInput(p, rng);
+    const pm::HillMtuParameters p = predgait::testing::randomHillParameters(rng);
+    const pm::HillMtuInput in = predgait::testing::randomHillInput(p, rng);
     pm::HillMtuFiberState s;
     pm::HillMtuOutput o;
     pm::evaluateHillMtuFiberState(p, in, s);
@@ -488,7 +462,7 @@ TEST(HillMtuFiberState, RigidPartialsMatchCentralDifferencesAndFollowTheMtu) {
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < 200; ++i) {
-    pm::HillMtuParameters p = randomMtuParameters(rng);
+    pm::HillMtuParameters p = predgait::testing::randomHillParameters(rng);
     if (i % 3 == 0) p.pennationAngleAtOptimal = 0.0;
     const double l = p.tendonSlackLength + p.optimalFiberLength * (0.6 + 0.8 * u(rng));
     const double v = (u(rng) - 0.5) * p.optimalFiberLength * 10.0;
@@ -526,9 +500,9 @@ TEST(MetabolicRateHill, PartialsMatchCentralDifferences) {
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < 300; ++i) {
-    const pm::HillMtuParameters mtu = randomMtuParameters(rng);
+    const pm::HillMtuParameters mtu = predgait::testing::randomHillParameters(rng);
     const pm::MetabolicParameters p = randomMetabolicParameters(rng, i);
-    const pm::HillMtuInput in = randomMtuInput(mtu, rng);
+    const pm::HillMtuInput in = predgait::testing::randomHillInput(mtu, rng);
     const double e = u(rng);
     pm::MetabolicRateHill r;
     pm::metabolicRateHill(mtu, p, in, e, r);
@@ -552,7 +526,7 @@ TEST(MetabolicRateHill, RigidTendonPartialsMatchCentralDifferences) {
   std::mt19937 rng(37);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < 200; ++i) {
-    const pm::HillMtuParameters mtu = randomMtuParameters(rng);
+    const pm::HillMtuParameters mtu = predgait::testing::randomHillParameters(rng);
     const pm::MetabolicParameters p = randomMetabolicParameters(rng, i);
     const double l = mtu.tendonSlackLength + mtu.optimalFiberLength * (0.6 + 0.8 * u(rng));
     const double v = (u(rng) - 0.5) * mtu.optimalFiberLength * 10.0;
@@ -582,9 +556,9 @@ TEST(MetabolicRateHill, ExcitationChainsFromImplicitActivationDynamics) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const pm::ActivationTimeConstants tau;
   for (int i = 0; i < 100; ++i) {
-    const pm::HillMtuParameters mtu = randomMtuParameters(rng);
+    const pm::HillMtuParameters mtu = predgait::testing::randomHillParameters(rng);
     const pm::MetabolicParameters p = randomMetabolicParameters(rng, i);
-    const pm::HillMtuInput in = randomMtuInput(mtu, rng);
+    const pm::HillMtuInput in = predgait::testing::randomHillInput(mtu, rng);
     const double adot = (i % 2 == 0 ? 1.0 : -1.0) * (0.5 + 5.0 * u(rng));
     auto total = [&](double a, double ad, std::array<double, 2>* grad) {
       const pm::RecoveredExcitation ex = pm::excitationFromActivation(tau, a, ad);
