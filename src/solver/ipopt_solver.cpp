@@ -1,8 +1,12 @@
 #include "predgait/solver/ipopt_solver.hpp"
 
+#include <malloc.h>
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -20,6 +24,7 @@
 #include <coin/IpRegOptions.hpp>
 #include <coin/IpTNLP.hpp>
 #include <coin/IpTNLPAdapter.hpp>
+#include <coin/IpTimingStatistics.hpp>
 #pragma GCC diagnostic pop
 
 #include "predgait/core/error.hpp"
@@ -68,6 +73,59 @@ private:
   bool active_;
   struct sigaction previous_ {};
 };
+
+// ---------------------------------------------------------------- heap
+// MUMPS (Fortran ALLOCATE, i.e. malloc) frees and reallocates its large
+// work arrays at every numerical factorisation. glibc serves blocks above
+// its mmap threshold (dynamic, at most 32 MiB) with fresh mmap pages and
+// gives a freed heap top back to the kernel, so every factorisation touched
+// tens of MiB of new pages: one minor page fault per 4 KiB page. With mmap
+// off and no trimming, a freed block is reused from the heap without
+// faults. The settings are process-wide, so they are counted: set when the
+// first concurrent solve starts, put back to glibc's documented defaults
+// (and the heap trimmed) when the last one ends.
+std::mutex heapMutex;
+int heapUsers = 0;
+
+class HeapKeeper {
+public:
+  explicit HeapKeeper(bool active) : active_(active) {
+    if (!active_) return;
+    std::lock_guard<std::mutex> lock(heapMutex);
+    if (heapUsers++ > 0) return;
+    mallopt(M_MMAP_MAX, 0);
+    // Above any block a solve frees; the heap top stays with the process.
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    // Grow the heap in 64 MiB steps: fewer brk calls while MUMPS's
+    // workspace settles at its size.
+    mallopt(M_TOP_PAD, 64 << 20);
+  }
+  ~HeapKeeper() {
+    if (!active_) return;
+    std::lock_guard<std::mutex> lock(heapMutex);
+    if (--heapUsers > 0) return;
+    // glibc's defaults (mallopt(3)); the dynamic mmap threshold stays at
+    // its last value, as an explicit M_TRIM_THRESHOLD freezes it.
+    mallopt(M_MMAP_MAX, 65536);
+    mallopt(M_TRIM_THRESHOLD, 128 * 1024);
+    mallopt(M_TOP_PAD, 128 * 1024);
+    malloc_trim(0);
+  }
+  HeapKeeper(const HeapKeeper&) = delete;
+  HeapKeeper& operator=(const HeapKeeper&) = delete;
+
+private:
+  bool active_;
+};
+
+// ---------------------------------------------------------------- SCOTCH
+// Debian's SCOTCH 7 (MUMPS's ordering) splits its graph work over threads,
+// and the ordering it returns depends on their timing: the same solve then
+// takes different paths (331 to 749 iterations on the 50-interval tinamou
+// run). One thread makes the ordering, and so the solve, reproducible.
+// SCOTCH reads the variable when it sets up a context for a call, so it is
+// set before Ipopt's first analysis; a value the user set is kept.
+void makeOrderingDeterministic() { setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0); }
 
 double toIpoptBound(double v) {
   // Ipopt reads |bound| >= 1e19 as "none".
@@ -207,9 +265,20 @@ public:
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number*,
-                         const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                         const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities*) override {
     c_.finalized = true;
+    if (ip_data) {
+      // TimingStats() is not const in Ipopt 3.11; reading it changes nothing.
+      Ipopt::TimingStatistics& t = const_cast<Ipopt::IpoptData*>(ip_data)->TimingStats();
+      SolveResult::Timing& out = c_.result.timing;
+      out.updateBarrierParameter = t.UpdateBarrierParameter().TotalWallclockTime();
+      out.computeSearchDirection = t.ComputeSearchDirection().TotalWallclockTime();
+      out.linearFactorization = t.LinearSystemFactorization().TotalWallclockTime();
+      out.linearBackSolve = t.LinearSystemBackSolve().TotalWallclockTime();
+      out.symbolicFactorization = t.LinearSystemSymbolicFactorization().TotalWallclockTime();
+      out.lineSearch = t.ComputeAcceptableTrialPoint().TotalWallclockTime();
+    }
     if (x) c_.result.x = Eigen::Map<const Eigen::VectorXd>(x, n);
     if (z_L) c_.result.zLower = Eigen::Map<const Eigen::VectorXd>(z_L, n);
     if (z_U) c_.result.zUpper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
@@ -425,6 +494,8 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
   ctx.callback = &callback_;
   ctx.t0 = Clock::now();
 
+  makeOrderingDeterministic();
+  HeapKeeper heap(keepHeap_);
   Ipopt::ApplicationReturnStatus status = app->Initialize("");
   if (status != Ipopt::Solve_Succeeded) {
     ctx.result.status = fromIpopt(status);

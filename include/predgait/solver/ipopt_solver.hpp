@@ -78,6 +78,19 @@ struct SolveResult {
   Eigen::VectorXd x, lambda, zLower, zUpper;
   /// An exception thrown by the NLP's evaluations, if one stopped the solve.
   std::string error;
+  /// Ipopt's own timing split (wall seconds; TimingStatistics, recorded by
+  /// Ipopt on every solve, so free to read): the μ oracle's update (which
+  /// makes extra linear solves with the adaptive strategy), the search
+  /// direction, and, inside both, MUMPS's numerical factorisations and
+  /// back-solves. Zero when the solve did not get far enough to report.
+  struct Timing {
+    double updateBarrierParameter = 0.0;
+    double computeSearchDirection = 0.0;
+    double linearFactorization = 0.0;
+    double linearBackSolve = 0.0;
+    double symbolicFactorization = 0.0;
+    double lineSearch = 0.0;  ///< ComputeAcceptableTrialPoint (includes evaluations)
+  } timing;
 };
 
 class IpoptSolver {
@@ -106,6 +119,15 @@ public:
   /// Stop cleanly on SIGINT during the solve (default on). A second SIGINT
   /// kills the process as usual.
   void setStopOnInterrupt(bool on) { stopOnInterrupt_ = on; }
+  /// Keep the heap during the solve (default on): glibc is told not to
+  /// serve large blocks with mmap and not to trim the heap top, because
+  /// MUMPS frees and reallocates its factor workspace (tens of MiB) at every
+  /// factorisation, and fresh mmap pages cost a page fault each (1.66 M
+  /// faults on the 10-interval tinamou run, a fifth of its time in the
+  /// kernel). The settings are process-wide; they are put back to glibc's
+  /// defaults and the heap is trimmed when the last running solve ends
+  /// (docs/performance.md, "The allocator").
+  void setKeepHeap(bool on) { keepHeap_ = on; }
 
   /// Solves from the NLP's initial guess, or from `start`.
   SolveResult solve(Nlp& nlp);
@@ -129,6 +151,7 @@ private:
   std::ostream* progress_ = nullptr;
   std::function<bool(const IterationInfo&)> callback_;
   bool stopOnInterrupt_ = true;
+  bool keepHeap_ = true;
   const SolveResult* warm_ = nullptr;  // multipliers for solveWarm
 };
 
