@@ -222,8 +222,8 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
 }
 
 void printHeader() {
-  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %7s %8s %13s %7s %8s\n", "problem", "N", "config",
-              "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "fact_s", "solve_s", "peakMiB",
+  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %13s %7s %8s\n", "problem", "N", "config",
+              "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s", "peakMiB",
               "objective", "wall/d", "obj/d-1");
 }
 
@@ -236,10 +236,10 @@ void printRow(const Row& r, const Row* base) {
     std::snprintf(ratio, sizeof ratio, "%.2f", r.wall / base->wall);
     if (base->objective != 0) std::snprintf(dobj, sizeof dobj, "%+.2f%%", 100.0 * (r.objective / base->objective - 1.0));
   }
-  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %7.1f %8.0f %13.6e %7s %8s\n",
+  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.0f %13.6e %7s %8s\n",
               r.problem.c_str(), r.intervals, r.config.c_str(), r.status.c_str(), iter, r.cpu, r.sys, r.wall, r.faults,
-              r.timing.updateBarrierParameter, r.timing.computeSearchDirection, r.timing.linearFactorization,
-              r.timing.linearBackSolve, r.peak, r.objective, ratio, dobj);
+              r.timing.updateBarrierParameter, r.timing.computeSearchDirection, r.timing.lineSearch,
+              r.timing.linearSolves, r.peak, r.objective, ratio, dobj);
   std::fflush(stdout);
 }
 
@@ -284,6 +284,10 @@ int main(int argc, char** argv) {
   }
   std::printf("bench_solve: %d evaluation thread(s); ratios to the \"%s\" row of the same problem\n", threads,
               chosen.empty() ? "" : chosen.front()->name.c_str());
+  std::printf("  cpu_s, sys_s: the solve's user + system and system CPU seconds; faults: minor page faults;\n"
+              "  mu_s, dir_s, ls_s: Ipopt's CPU seconds in the mu update, the search direction, the line search;\n"
+              "  linsol_s: the linear solves (MUMPS factorisations included) inside mu_s and dir_s;\n"
+              "  iter a+b: coarse + fine iterations (continuation); peakMiB: this solve's peak RSS\n");
   printHeader();
   bool allConverged = true;
   for (const std::string& spec : wantProblems) {

@@ -272,12 +272,11 @@ public:
       // TimingStats() is not const in Ipopt 3.11; reading it changes nothing.
       Ipopt::TimingStatistics& t = const_cast<Ipopt::IpoptData*>(ip_data)->TimingStats();
       SolveResult::Timing& out = c_.result.timing;
-      out.updateBarrierParameter = t.UpdateBarrierParameter().TotalWallclockTime();
-      out.computeSearchDirection = t.ComputeSearchDirection().TotalWallclockTime();
-      out.linearFactorization = t.LinearSystemFactorization().TotalWallclockTime();
-      out.linearBackSolve = t.LinearSystemBackSolve().TotalWallclockTime();
-      out.symbolicFactorization = t.LinearSystemSymbolicFactorization().TotalWallclockTime();
-      out.lineSearch = t.ComputeAcceptableTrialPoint().TotalWallclockTime();
+      auto cpu = [](const Ipopt::TimedTask& task) { return task.TotalCpuTime() + task.TotalSysTime(); };
+      out.updateBarrierParameter = cpu(t.UpdateBarrierParameter());
+      out.computeSearchDirection = cpu(t.ComputeSearchDirection());
+      out.lineSearch = cpu(t.ComputeAcceptableTrialPoint());
+      out.linearSolves = cpu(t.LinearSystemBackSolve());
     }
     if (x) c_.result.x = Eigen::Map<const Eigen::VectorXd>(x, n);
     if (z_L) c_.result.zLower = Eigen::Map<const Eigen::VectorXd>(z_L, n);

@@ -78,18 +78,18 @@ struct SolveResult {
   Eigen::VectorXd x, lambda, zLower, zUpper;
   /// An exception thrown by the NLP's evaluations, if one stopped the solve.
   std::string error;
-  /// Ipopt's own timing split (wall seconds; TimingStatistics, recorded by
-  /// Ipopt on every solve, so free to read): the μ oracle's update (which
-  /// makes extra linear solves with the adaptive strategy), the search
-  /// direction, and, inside both, MUMPS's numerical factorisations and
-  /// back-solves. Zero when the solve did not get far enough to report.
+  /// Ipopt's own timing split (CPU seconds, user + system, of the whole
+  /// process; TimingStatistics, which Ipopt records on every solve, so free
+  /// to read): the μ oracle's update (with the adaptive strategy it makes
+  /// extra linear solves), the search direction, the line search (which
+  /// includes the NLP's evaluations), and, inside the first two, the
+  /// linear solves (Ipopt 3.11 times MUMPS's factorisation inside the
+  /// back-solve it triggers). Zero when the solve did not start iterating.
   struct Timing {
     double updateBarrierParameter = 0.0;
     double computeSearchDirection = 0.0;
-    double linearFactorization = 0.0;
-    double linearBackSolve = 0.0;
-    double symbolicFactorization = 0.0;
-    double lineSearch = 0.0;  ///< ComputeAcceptableTrialPoint (includes evaluations)
+    double lineSearch = 0.0;
+    double linearSolves = 0.0;
   } timing;
 };
 
