@@ -158,6 +158,16 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   j["solve_time_s"] = s.solve.solveSeconds;
   j["evaluation_time_s"] = s.solve.evaluationSeconds;
   j["ipopt_time_s"] = s.solve.ipoptSeconds;
+  if (!s.solve.continuation.empty()) {
+    nlohmann::json stages = nlohmann::json::array();
+    for (const SolveSummary::Stage& c : s.solve.continuation)
+      stages.push_back({{"mesh_intervals", c.meshIntervals},
+                        {"iterations", c.iterations},
+                        {"converged", c.converged},
+                        {"objective", c.objective},
+                        {"solve_time_s", c.solveSeconds}});
+    j["mesh_continuation"] = stages;
+  }
   j["mesh_intervals"] = s.solve.meshIntervals;
   j["scheme"] = s.solve.scheme;
   j["variables"] = s.solve.variables;

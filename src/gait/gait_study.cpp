@@ -111,9 +111,21 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   s.problem.forwardCoordinate = r.text(j, "forward_coordinate", "forward_coordinate", s.problem.forwardCoordinate);
 
   const json& mesh = r.object(j, "mesh");
-  r.allowOnly(mesh, "mesh", {"intervals", "scheme"});
+  r.allowOnly(mesh, "mesh", {"intervals", "scheme", "continuation"});
   s.meshIntervals = r.integer(mesh, "intervals", "mesh.intervals", s.meshIntervals);
   if (s.meshIntervals < 2) r.fail("mesh.intervals", "a mesh needs at least 2 intervals");
+  if (mesh.contains("continuation")) {
+    const json& c = mesh.at("continuation");
+    if (!c.is_array()) r.fail("mesh.continuation", "must be a list of interval counts, e.g. [10]");
+    for (size_t i = 0; i < c.size(); ++i) {
+      const std::string where = "mesh.continuation[" + std::to_string(i) + "]";
+      if (!c[i].is_number_integer()) r.fail(where, "must be a whole number");
+      const int n = c[i].get<int>();
+      if (n < 2 || n >= s.meshIntervals)
+        r.fail(where, "a coarse mesh needs at least 2 and fewer than mesh.intervals intervals");
+      s.meshContinuation.push_back(n);
+    }
+  }
   try {
     s.scheme = ocp::schemeFromString(r.text(mesh, "scheme", "mesh.scheme", "radau3"));
   } catch (const Error& e) {
@@ -268,17 +280,60 @@ GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
   }
 }
 
-GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log) {
-  GaitStudySetup setup(study, &log);
-  ocp::Transcription& nlp = setup.transcription();
-  log << "predgait: " << study.meshIntervals << " mesh intervals (" << ocp::toString(study.scheme) << "), "
-      << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
-      << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
+namespace {
+
+solver::IpoptSolver solverFor(const GaitStudy& study, std::ostream& log) {
   solver::IpoptSolver ipopt;
   for (const auto& [name, value] : study.ipoptOptions) ipopt.setOption(name, value);
   ipopt.setProgressInterval(study.progressInterval);
   ipopt.setProgressStream(&log);
-  const solver::SolveResult result = ipopt.solve(nlp);
+  return ipopt;
+}
+
+// The coarse meshes of a continuation, each solved from the one before;
+// returns the last one's solution (the fine mesh's guess).
+ocp::Trajectory solveContinuation(const GaitStudy& study, std::vector<SolveSummary::Stage>& stages,
+                                  std::ostream& log) {
+  ocp::Trajectory previous;
+  bool havePrevious = false;
+  for (const int n : study.meshContinuation) {
+    if (n < 2 || n >= study.meshIntervals)
+      throw Error("gait study: a continuation mesh needs at least 2 and fewer than " +
+                  std::to_string(study.meshIntervals) + " intervals, not " + std::to_string(n));
+    GaitStudy coarse = study;
+    coarse.meshIntervals = n;
+    coarse.meshContinuation.clear();
+    if (havePrevious) coarse.initialGuess.clear();  // replaced by the previous stage's solution below
+    GaitStudySetup setup(coarse);
+    if (havePrevious) setup.transcription().setInitialGuess(previous);
+    log << "predgait: mesh continuation, " << n << " intervals first\n";
+    const solver::SolveResult r = solverFor(coarse, log).solve(setup.transcription());
+    if (!r.error.empty()) throw Error("gait study: the " + std::to_string(n) + "-interval continuation solve stopped: " + r.error);
+    if (!r.converged)
+      log << "predgait: warning: the " << n << "-interval continuation solve did not converge (" << r.statusText
+          << "); its last iterate is the next guess\n";
+    stages.push_back({n, r.iterations, r.converged, r.objective, r.wallSeconds});
+    previous = setup.transcription().unpack(r.x);
+    havePrevious = true;
+  }
+  return previous;
+}
+
+}  // namespace
+
+GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log) {
+  std::vector<SolveSummary::Stage> stages;
+  ocp::Trajectory coarse;
+  if (!study.meshContinuation.empty()) coarse = solveContinuation(study, stages, log);
+  GaitStudy fine = study;
+  if (!stages.empty()) fine.initialGuess.clear();  // the coarse solution is the guess
+  GaitStudySetup setup(fine, &log);
+  ocp::Transcription& nlp = setup.transcription();
+  if (!stages.empty()) nlp.setInitialGuess(coarse);
+  log << "predgait: " << study.meshIntervals << " mesh intervals (" << ocp::toString(study.scheme) << "), "
+      << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
+      << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
+  const solver::SolveResult result = solverFor(study, log).solve(nlp);
   if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
 
   SolveSummary summary;
@@ -295,6 +350,7 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   summary.variables = nlp.numVariables();
   summary.constraints = nlp.numConstraints();
   summary.jacobianNonzeros = nlp.numJacobianNonzeros();
+  summary.continuation = stages;
   const ocp::Trajectory half = nlp.unpack(result.x);
   const Eigen::VectorXd integrals = nlp.integrals(result.x.data());
   GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);

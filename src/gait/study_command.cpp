@@ -19,6 +19,8 @@ std::string usage(const StudyCommand& c) {
      << "  --muscle-model M        hill or simple (default "
      << (c.study.problem.muscles.model == MuscleModel::Hill ? "hill" : "simple") << ")\n"
      << "  --guess FILE            warm start from a half_cycle.sto (default: cold start)\n"
+     << "  --continuation N[,N..]  mesh continuation: solve these coarser meshes first, each the next\n"
+     << "                          one's guess (e.g. 10 before 50 intervals; default: none)\n"
      << "  --threads N             evaluation threads (default: one per core)\n"
      << "  --max-iter N            Ipopt iteration limit (default 10000)\n"
      << "  --tol X                 Ipopt tolerance (default 1e-4)\n"
@@ -75,6 +77,11 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         else throw Error("--muscle-model: '" + m + "' is neither hill nor simple");
       } else if (a == "--guess") {
         c.study.initialGuess = value();
+      } else if (a == "--continuation") {
+        c.study.meshContinuation.clear();
+        std::stringstream list(value());
+        std::string item;
+        while (std::getline(list, item, ',')) c.study.meshContinuation.push_back(parseInt(a, item));
       } else if (a == "--threads") {
         c.study.threads = parseInt(a, value());
       } else if (a == "--max-iter") {
@@ -94,6 +101,9 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
     }
     if (!(c.study.problem.targetSpeed > 0.0)) throw Error("--speed must be positive");
     if (c.study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
+    for (const int n : c.study.meshContinuation)
+      if (n < 2 || n >= c.study.meshIntervals)
+        throw Error("--continuation: each coarse mesh needs at least 2 and fewer than --intervals intervals");
   } catch (const Error& e) {
     std::cerr << c.program << ": " << e.what() << "\n" << usage(c);
     return 2;

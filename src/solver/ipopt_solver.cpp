@@ -1,5 +1,6 @@
 #include "predgait/solver/ipopt_solver.hpp"
 
+#include <dlfcn.h>
 #include <malloc.h>
 
 #include <chrono>
@@ -119,13 +120,27 @@ private:
 };
 
 // ---------------------------------------------------------------- SCOTCH
-// Debian's SCOTCH 7 (MUMPS's ordering) splits its graph work over threads,
-// and the ordering it returns depends on their timing: the same solve then
-// takes different paths (331 to 749 iterations on the 50-interval tinamou
-// run). One thread makes the ordering, and so the solve, reproducible.
-// SCOTCH reads the variable when it sets up a context for a call, so it is
-// set before Ipopt's first analysis; a value the user set is kept.
-void makeOrderingDeterministic() { setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0); }
+// MUMPS orders with SCOTCH on all but small systems (its automatic choice),
+// and two things made the ordering, and with it every rounding of the
+// solve, differ between solves of the same problem:
+// * Debian's SCOTCH 7 splits its graph work over threads, and the result
+//   depends on their timing (the 50-interval tinamou run took 331 to 749
+//   iterations). SCOTCH reads SCOTCH_PTHREAD_NUMBER when it sets up a
+//   context for a call, so one thread is asked for before Ipopt's first
+//   analysis; a value the user set is kept.
+// * SCOTCH draws from one process-wide pseudo-random generator with a fixed
+//   seed, so a process's second ordering differs from its first (the
+//   10-interval tinamou run: 245 iterations as a process's first solve, 222
+//   as its second; the planar walker with SCOTCH forced: 243 and 8168).
+//   Resetting it before every solve makes each solve behave as a first one.
+//   Looked up at run time: SCOTCH comes in through MUMPS, not predgait's
+//   own link line, and a MUMPS built without it needs no reset.
+void makeOrderingDeterministic() {
+  setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0);
+  using Reset = void (*)();
+  static const Reset reset = reinterpret_cast<Reset>(dlsym(RTLD_DEFAULT, "SCOTCH_randomReset"));
+  if (reset) reset();
+}
 
 double toIpoptBound(double v) {
   // Ipopt reads |bound| >= 1e19 as "none".

@@ -81,6 +81,26 @@ TEST(SolveDeterminism, SameStudyTwiceWritesIdenticalFiles) {
   fs::remove_all(b);
 }
 
+// SCOTCH draws from one process-wide pseudo-random generator, so without a
+// reset the second ordering in a process differs from the first (the
+// 10-interval tinamou run took 245 iterations as a process's first solve
+// and 222 as its second). MUMPS picks SCOTCH itself only on larger systems,
+// so here it is asked for by name.
+TEST(SolveDeterminism, SameStudyTwiceWithScotchOrderingTakesTheSamePath) {
+  gait::GaitStudy s = smallWalk();
+  s.ipoptOptions = {{"mumps_pivot_order", "3"}};
+  std::ostringstream log;
+  const gait::GaitSolution first = gait::runGaitStudy(s, outFolder("determinism_scotch_a").string(), log);
+  const gait::GaitSolution second = gait::runGaitStudy(s, outFolder("determinism_scotch_b").string(), log);
+  ASSERT_TRUE(first.solve.converged) << first.solve.status << "\n" << log.str();
+  EXPECT_EQ(first.solve.iterations, second.solve.iterations);
+  EXPECT_EQ(first.solve.objective, second.solve.objective);
+  EXPECT_TRUE(predgait::readFile(outFolder("determinism_scotch_a").string() + "/half_cycle.sto") ==
+              predgait::readFile(outFolder("determinism_scotch_b").string() + "/half_cycle.sto"));
+  fs::remove_all(outFolder("determinism_scotch_a"));
+  fs::remove_all(outFolder("determinism_scotch_b"));
+}
+
 TEST(SolveDeterminism, SolverSetsScotchToOneThreadUnlessTheUserChose) {
   // The variable is read by SCOTCH at each ordering, so a test may change it.
   const char* before = std::getenv("SCOTCH_PTHREAD_NUMBER");

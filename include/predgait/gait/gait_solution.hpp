@@ -31,6 +31,16 @@ struct SolveSummary {
   int meshIntervals = 0;
   std::string scheme;
   int variables = 0, constraints = 0, jacobianNonzeros = 0;
+  /// The coarse solves of a mesh continuation (GaitStudy::meshContinuation),
+  /// in order; their time is not in solveSeconds.
+  struct Stage {
+    int meshIntervals = 0;
+    int iterations = 0;
+    bool converged = false;
+    double objective = 0.0;
+    double solveSeconds = 0.0;
+  };
+  std::vector<Stage> continuation;
 };
 
 struct GaitSolution {

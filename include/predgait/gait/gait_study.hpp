@@ -22,6 +22,13 @@ struct GaitStudy {
   GaitProblemSettings problem;
   ocp::SchemeKind scheme = ocp::SchemeKind::Radau3;
   int meshIntervals = 50;
+  /// Mesh continuation: coarser meshes (interval counts, each ≥ 2 and below
+  /// meshIntervals) solved first, in this order, each from the solution of
+  /// the one before (the first from `initialGuess` or the cold start); the
+  /// last one's solution, interpolated onto the mesh, is the guess of the
+  /// meshIntervals solve. Empty: one solve. docs/performance.md has the
+  /// measurements.
+  std::vector<int> meshContinuation;
   int threads = 0;  ///< evaluation threads; 0: one per core
   /// Ipopt options by name (overriding predgait's defaults).
   std::vector<std::pair<std::string, std::string>> ipoptOptions;
