@@ -192,7 +192,7 @@ void expectStudyFileError(const std::string& json, const std::string& fragment, 
 
 TEST(GaitStudyFile, ReadsAWholeProblem) {
   const fs::path f = scratch() / "walk.json";
-  std::ofstream(f) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.3, "mesh": {"intervals": 20, "scheme": "trapezoidal"},
+  std::ofstream(f) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.3, "mesh": {"intervals": 20, "scheme": "trapezoidal", "continuation": [5, 10]},
     "muscle_model": "simple", "simple_muscle": {"max_force_body_weights": 2.0},
     "weights": {"activation": 2, "activation_exponent": 2}, "coordinate_bounds": {"pelvis_ty": [0.5, 1.2]},
     "half_cycle_duration": [0.2, 0.8], "ipopt": {"tol": 1e-3, "max_iter": 50, "mu_strategy": "monotone"},
@@ -202,6 +202,7 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
   EXPECT_EQ(s.problem.targetSpeed, 1.3);
   EXPECT_EQ(s.meshIntervals, 20);
   EXPECT_EQ(s.scheme, predgait::ocp::SchemeKind::Trapezoidal);
+  EXPECT_EQ(s.meshContinuation, (std::vector<int>{5, 10}));
   EXPECT_EQ(s.problem.muscles.model, gait::MuscleModel::Simple);
   EXPECT_EQ(s.problem.muscles.simpleMaxForceBodyWeights, 2.0);
   EXPECT_EQ(s.problem.weights.activationExponent, 2.0);
@@ -223,6 +224,10 @@ TEST(GaitStudyFile, BadContentIsAClearError) {
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf"})", "missing");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "sped": 2})", "\"sped\"");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "mesh": {"intervals": 1}})", "at least 2");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "mesh": {"intervals": 10, "continuation": [10]}})",
+                       "mesh.continuation[0]");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "mesh": {"continuation": 10}})",
+                       "list of interval counts");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "coordinate_bounds": {"pelvis_ty": [2, 1]}})",
                        "lower bound above upper");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "initial_guess": "missing.sto"})",
