@@ -309,6 +309,8 @@ ocp::Trajectory solveContinuation(const GaitStudy& study, std::vector<SolveSumma
     log << "predgait: mesh continuation, " << n << " intervals first\n";
     const solver::SolveResult r = solverFor(coarse, log).solve(setup.transcription());
     if (!r.error.empty()) throw Error("gait study: the " + std::to_string(n) + "-interval continuation solve stopped: " + r.error);
+    // Ctrl-C or a callback's stop means the whole study, not just this stage.
+    if (r.interrupted) throw Error("gait study: stopped during the " + std::to_string(n) + "-interval continuation solve");
     if (!r.converged)
       log << "predgait: warning: the " << n << "-interval continuation solve did not converge (" << r.statusText
           << "); its last iterate is the next guess\n";
