@@ -1,9 +1,14 @@
 #include "predgait/solver/ipopt_solver.hpp"
 
+#include <dlfcn.h>
+#include <malloc.h>
+
 #include <chrono>
 #include <cstdarg>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -21,6 +26,7 @@
 #include <coin/IpRegOptions.hpp>
 #include <coin/IpTNLP.hpp>
 #include <coin/IpTNLPAdapter.hpp>
+#include <coin/IpTimingStatistics.hpp>
 #pragma GCC diagnostic pop
 
 #include "predgait/core/error.hpp"
@@ -112,6 +118,73 @@ private:
   struct sigaction previousInt_ {};
   struct sigaction previousTerm_ {};
 };
+
+// ---------------------------------------------------------------- heap
+// MUMPS (Fortran ALLOCATE, i.e. malloc) frees and reallocates its large
+// work arrays at every numerical factorisation. glibc serves blocks above
+// its mmap threshold (dynamic, at most 32 MiB) with fresh mmap pages and
+// gives a freed heap top back to the kernel, so every factorisation touched
+// tens of MiB of new pages: one minor page fault per 4 KiB page. With mmap
+// off and no trimming, a freed block is reused from the heap without
+// faults. The settings are process-wide, so they are counted: set when the
+// first concurrent solve starts, put back to glibc's documented defaults
+// (and the heap trimmed) when the last one ends.
+std::mutex heapMutex;
+int heapUsers = 0;
+
+class HeapKeeper {
+public:
+  explicit HeapKeeper(bool active) : active_(active) {
+    if (!active_) return;
+    std::lock_guard<std::mutex> lock(heapMutex);
+    if (heapUsers++ > 0) return;
+    mallopt(M_MMAP_MAX, 0);
+    // Above any block a solve frees; the heap top stays with the process.
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    // Grow the heap in 64 MiB steps: fewer brk calls while MUMPS's
+    // workspace settles at its size.
+    mallopt(M_TOP_PAD, 64 << 20);
+  }
+  ~HeapKeeper() {
+    if (!active_) return;
+    std::lock_guard<std::mutex> lock(heapMutex);
+    if (--heapUsers > 0) return;
+    // glibc's defaults (mallopt(3)); the dynamic mmap threshold stays at
+    // its last value, as an explicit M_TRIM_THRESHOLD freezes it.
+    mallopt(M_MMAP_MAX, 65536);
+    mallopt(M_TRIM_THRESHOLD, 128 * 1024);
+    mallopt(M_TOP_PAD, 128 * 1024);
+    malloc_trim(0);
+  }
+  HeapKeeper(const HeapKeeper&) = delete;
+  HeapKeeper& operator=(const HeapKeeper&) = delete;
+
+private:
+  bool active_;
+};
+
+// ---------------------------------------------------------------- SCOTCH
+// MUMPS orders with SCOTCH on all but small systems (its automatic choice),
+// and two things made the ordering, and with it every rounding of the
+// solve, differ between solves of the same problem:
+// * Debian's SCOTCH 7 splits its graph work over threads, and the result
+//   depends on their timing (the 50-interval tinamou run took 331 to 749
+//   iterations). SCOTCH reads SCOTCH_PTHREAD_NUMBER when it sets up a
+//   context for a call, so one thread is asked for before Ipopt's first
+//   analysis; a value the user set is kept.
+// * SCOTCH draws from one process-wide pseudo-random generator with a fixed
+//   seed, so a process's second ordering differs from its first (the
+//   10-interval tinamou run: 245 iterations as a process's first solve, 222
+//   as its second; the planar walker with SCOTCH forced: 243 and 8168).
+//   Resetting it before every solve makes each solve behave as a first one.
+//   Looked up at run time: SCOTCH comes in through MUMPS, not predgait's
+//   own link line, and a MUMPS built without it needs no reset.
+void makeOrderingDeterministic() {
+  setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0);
+  using Reset = void (*)();
+  static const Reset reset = reinterpret_cast<Reset>(dlsym(RTLD_DEFAULT, "SCOTCH_randomReset"));
+  if (reset) reset();
+}
 
 double toIpoptBound(double v) {
   // Ipopt reads |bound| >= 1e19 as "none".
@@ -251,9 +324,19 @@ public:
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number*,
-                         const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                         const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities*) override {
     c_.finalized = true;
+    if (ip_data) {
+      // TimingStats() is not const in Ipopt 3.11; reading it changes nothing.
+      Ipopt::TimingStatistics& t = const_cast<Ipopt::IpoptData*>(ip_data)->TimingStats();
+      SolveResult::Timing& out = c_.result.timing;
+      auto cpu = [](const Ipopt::TimedTask& task) { return task.TotalCpuTime() + task.TotalSysTime(); };
+      out.updateBarrierParameter = cpu(t.UpdateBarrierParameter());
+      out.computeSearchDirection = cpu(t.ComputeSearchDirection());
+      out.lineSearch = cpu(t.ComputeAcceptableTrialPoint());
+      out.linearSolves = cpu(t.LinearSystemBackSolve());
+    }
     if (x) c_.result.x = Eigen::Map<const Eigen::VectorXd>(x, n);
     if (z_L) c_.result.zLower = Eigen::Map<const Eigen::VectorXd>(z_L, n);
     if (z_U) c_.result.zUpper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
@@ -485,6 +568,8 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
   ctx.callback = &callback_;
   ctx.t0 = Clock::now();
 
+  makeOrderingDeterministic();
+  HeapKeeper heap(keepHeap_);
   Ipopt::ApplicationReturnStatus status = app->Initialize("");
   if (status != Ipopt::Solve_Succeeded) {
     ctx.result.status = fromIpopt(status);

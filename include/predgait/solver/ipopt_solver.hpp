@@ -78,6 +78,19 @@ struct SolveResult {
   Eigen::VectorXd x, lambda, zLower, zUpper;
   /// An exception thrown by the NLP's evaluations, if one stopped the solve.
   std::string error;
+  /// Ipopt's own timing split (CPU seconds, user + system, of the whole
+  /// process; TimingStatistics, which Ipopt records on every solve, so free
+  /// to read): the μ oracle's update (with the adaptive strategy it makes
+  /// extra linear solves), the search direction, the line search (which
+  /// includes the NLP's evaluations), and, inside the first two, the
+  /// linear solves (Ipopt 3.11 times MUMPS's factorisation inside the
+  /// back-solve it triggers). Zero when the solve did not start iterating.
+  struct Timing {
+    double updateBarrierParameter = 0.0;
+    double computeSearchDirection = 0.0;
+    double lineSearch = 0.0;
+    double linearSolves = 0.0;
+  } timing;
 };
 
 }  // namespace predgait::solver
@@ -120,6 +133,15 @@ public:
   /// result keeps the last iterate, marked interrupted. A second signal
   /// ends the process as usual.
   void setStopOnInterrupt(bool on) { stopOnInterrupt_ = on; }
+  /// Keep the heap during the solve (default on): glibc is told not to
+  /// serve large blocks with mmap and not to trim the heap top, because
+  /// MUMPS frees and reallocates its factor workspace (tens of MiB) at every
+  /// factorisation, and fresh mmap pages cost a page fault each (1.66 M
+  /// faults on the 10-interval tinamou run, a fifth of its time in the
+  /// kernel). The settings are process-wide; they are put back to glibc's
+  /// defaults and the heap is trimmed when the last running solve ends
+  /// (docs/performance.md, "The allocator").
+  void setKeepHeap(bool on) { keepHeap_ = on; }
 
   /// Solves from the NLP's initial guess, or from `start`.
   SolveResult solve(Nlp& nlp);
@@ -145,6 +167,7 @@ private:
   std::ostream* progress_ = nullptr;
   std::function<bool(const IterationInfo&)> callback_;
   bool stopOnInterrupt_ = true;
+  bool keepHeap_ = true;
   const SolveResult* warm_ = nullptr;  // multipliers for solveWarm
 };
 
