@@ -89,7 +89,7 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         c.study.meshContinuation.clear();
         std::stringstream list(value());
         std::string item;
-        while (std::getline(list, item, ',')) c.study.meshContinuation.push_back(parseInt(a, item));
+        while (std::getline(list, item, ',')) c.study.meshContinuation.push_back(parseWholeNumber(a, item));
       } else if (a == "--threads") {
         c.study.threads = parseWholeNumber(a, value());
       } else if (a == "--max-iter") {
