@@ -154,6 +154,7 @@ std::shared_ptr<const Goal> makeGoal(const GoalFields& f) {
     return goal;
   }
   f.fail("goal", "unknown goal " + text::inQuotes(name) + " (known: " + kindList(goalCatalog()) + ")");
+  return nullptr;  // not reached: fail throws
 }
 
 std::shared_ptr<const PathConstraint> makePathConstraint(const GoalFields& f) {
@@ -169,6 +170,7 @@ std::shared_ptr<const PathConstraint> makePathConstraint(const GoalFields& f) {
   }
   f.fail("constraint",
          "unknown path constraint " + text::inQuotes(name) + " (known: " + kindList(constraintCatalog()) + ")");
+  return nullptr;  // not reached: fail throws
 }
 
 std::string compositionJson(const GoalList& objective, const PathConstraintList& constraints) {

@@ -2,6 +2,7 @@
 // Small pieces the goal files share (private to the gait concept).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
@@ -20,6 +21,19 @@ inline Power power(double v, double p) {
   const double a = std::abs(v);
   const double s = v < 0.0 ? -1.0 : 1.0;
   return {std::pow(a, p), p * std::pow(a, p - 1.0) * s};
+}
+
+/// (1/K) Σ_k |values[index[k]]|^p and, if gradient is not null, its partials
+/// in index order: the effort goals' mean of powers.
+inline double meanPower(const double* values, const std::vector<int>& index, double p, double* gradient) {
+  const double count = static_cast<double>(index.size());
+  double sum = 0.0;
+  for (size_t k = 0; k < index.size(); ++k) {
+    const Power t = power(values[index[k]], p);
+    sum += t.value;
+    if (gradient) gradient[k] = t.derivative / count;
+  }
+  return sum / count;
 }
 
 /// Exponents must be positive and finite (the error names the goal).

@@ -6,20 +6,6 @@
 
 namespace predgait::gait {
 
-namespace {
-// Mean of |v|^p over the given node values.
-double meanPower(const double* values, const std::vector<int>& index, double p, double* gradient) {
-  const double count = static_cast<double>(index.size());
-  double sum = 0.0;
-  for (size_t k = 0; k < index.size(); ++k) {
-    const auto t = goal_support::power(values[index[k]], p);
-    sum += t.value;
-    if (gradient) gradient[k] = t.derivative / count;
-  }
-  return sum / count;
-}
-}  // namespace
-
 MotorActivationGoal::MotorActivationGoal(double weight, double exponent, DivideBy d)
     : GoalOf("motor_activation", weight, d), exponent(exponent) {}
 std::string MotorActivationGoal::formula() const { return "mean over torque motors of |a_m|^p"; }
@@ -33,7 +19,7 @@ void MotorActivationGoal::bind(const GaitProblem& problem) {
 }
 double MotorActivationGoal::evaluate(const GaitNode& node, double* gradient) const {
   // State columns are the states' indices.
-  return meanPower(node.x, columns_, exponent, gradient);
+  return goal_support::meanPower(node.x, columns_, exponent, gradient);
 }
 
 MotorExcitationGoal::MotorExcitationGoal(double weight, double exponent, DivideBy d)
@@ -52,7 +38,7 @@ void MotorExcitationGoal::bind(const GaitProblem& problem) {
   }
 }
 double MotorExcitationGoal::evaluate(const GaitNode& node, double* gradient) const {
-  return meanPower(node.u, controls_, exponent, gradient);
+  return goal_support::meanPower(node.u, controls_, exponent, gradient);
 }
 
 }  // namespace predgait::gait

@@ -22,14 +22,8 @@ void MuscleActivationGoal::bind(const GaitProblem& problem) {
 }
 
 double MuscleActivationGoal::evaluate(const GaitNode& node, double* gradient) const {
-  const double count = static_cast<double>(columns_.size());
-  double sum = 0.0;
-  for (size_t i = 0; i < columns_.size(); ++i) {
-    const auto t = goal_support::power(node.x[columns_[i]], exponent);
-    sum += t.value;
-    if (gradient) gradient[i] = t.derivative / count;
-  }
-  return sum / count;
+  // State columns are the states' indices.
+  return goal_support::meanPower(node.x, columns_, exponent, gradient);
 }
 
 }  // namespace predgait::gait
