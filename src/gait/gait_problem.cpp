@@ -30,6 +30,16 @@ struct GaitWorkspace : ocp::Workspace {
   std::vector<double> values;  ///< constraint values when only the Jacobian is wanted
 };
 
+// What a goal's integral is divided by: D = distance, T or 1.
+double divisor(DivideBy by, double distance, double duration) {
+  switch (by) {
+    case DivideBy::Distance: return distance;
+    case DivideBy::Duration: return duration;
+    case DivideBy::None: break;
+  }
+  return 1.0;
+}
+
 void requireFinitePositive(double v, const std::string& what) {
   if (!(v > 0.0) || !std::isfinite(v)) throw Error("gait problem: " + what + " must be positive, got " + std::to_string(v));
 }
@@ -69,8 +79,8 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
                 asymmetric);
   bodyWeight_ = model.totalMass() * model.spec().gravity.norm();
   {
-    const double g = model.spec().gravity.norm(), h = hipHeight();
-    hipHeight_ = h;
+    hipHeight_ = computeHipHeight();
+    const double g = model.spec().gravity.norm(), h = hipHeight_;
     for (int j = 0; j < n_; ++j)
       accelerationUnit_.push_back(model.coordinate(j).kind == AxisKind::Rotation ? g / h : g);
     if (settings_.maxRotationalSpeed <= 0.0) settings_.maxRotationalSpeed = 6.0 * std::sqrt(g / h);
@@ -120,7 +130,7 @@ Eigen::VectorXd GaitProblem::standingPosture() const {
   return q;
 }
 
-double GaitProblem::hipHeight() const {
+double GaitProblem::computeHipHeight() const {
   // The highest hip-like point: the origin of the first node below the
   // floating base, standing, above the ground plane.
   multibody::TreeData data(model().tree());
@@ -243,19 +253,13 @@ void GaitProblem::declareGoalsAndConstraints() {
     const int k = addIntegral(name);
     goalEntry_.push_back(L.size());
     for (int col : goal->columns()) L.add(k, col);
-    goalsNeedDynamicsJacobian_ = goalsNeedDynamicsJacobian_ || goal->gradientNeedsDynamicsJacobian();
     goals_.push_back(std::move(goal));
   }
 }
 
 double GaitProblem::objectiveTerm(int k, double integral, double distance, double duration) const {
   const Goal& goal = *goals_.at(k);
-  switch (goal.divideBy) {
-    case DivideBy::Distance: return goal.weight * integral / distance;
-    case DivideBy::Duration: return goal.weight * integral / duration;
-    case DivideBy::None: break;
-  }
-  return goal.weight * integral;
+  return goal.weight * integral / divisor(goal.divideBy, distance, duration);
 }
 
 void GaitProblem::declareBoundary() {
@@ -355,11 +359,10 @@ void GaitProblem::evaluateNode(const ocp::NodeInput& in, ocp::NodeOutput& out, o
   mi.normTendonForce = x + 2 * n_ + m_;  // the tendon states, by slot
   mi.normTendonForceRate = u + n_ + m_;
   mi.motorActivation = x + motorState(0);
-  // Goals need the kinematics and passive torques too; the partial blocks
-  // only for the path Jacobian (or a goal whose gradient uses them).
-  const bool withJacobian = out.gJac != nullptr || (out.LJac != nullptr && goalsNeedDynamicsJacobian_);
-  dynamics_.evaluate(mi, d, withJacobian);
-  const GaitNode node{*this, x, u, d, withJacobian};
+  // Goals need the kinematics, MTU geometry and passive torques too; the
+  // partial blocks only the path Jacobian.
+  dynamics_.evaluate(mi, d, out.gJac != nullptr);
+  const GaitNode node{*this, x, u, d};
 
   if (out.g || out.gJac) {
     w.values.resize(maxConstraintRows_);
@@ -395,11 +398,8 @@ void GaitProblem::evaluateEndpoint(const ocp::EndpointInput& in, ocp::EndpointOu
     const double phiDistance = perDistance / d, phiDuration = perDuration / T;
     if (out.objective) *out.objective = phiDistance + phiDuration + plain;
     if (out.objectiveGradient) {
-      for (int k = 0; k < numGoals(); ++k) {
-        const DivideBy by = goals_[k]->divideBy;
-        const double divisor = by == DivideBy::Distance ? d : by == DivideBy::Duration ? T : 1.0;
-        out.objectiveGradient[endI(k)] = goals_[k]->weight / divisor;
-      }
+      for (int k = 0; k < numGoals(); ++k)
+        out.objectiveGradient[endI(k)] = goals_[k]->weight / divisor(goals_[k]->divideBy, d, T);
       out.objectiveGradient[endXf(fwd)] = -phiDistance / d;
       out.objectiveGradient[endX0(fwd)] = phiDistance / d;
       out.objectiveGradient[endT()] = -phiDuration / T;

@@ -30,14 +30,6 @@ void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
   qddot_.assign(n_ * n_, -1);
   muscleState_.assign(n_ * m_, -1);
   motor_.assign(n_ * k_, -1);
-  compliant_.assign(m_, false);
-  activationState_.assign(m_, -1);
-  activationRate_.assign(m_, -1);
-  for (int i = 0; i < m_; ++i) {
-    compliant_[i] = problem.compliant(i);
-    activationState_[i] = problem.activationState(i);
-    activationRate_[i] = problem.activationRateControl(i);
-  }
   for (int j = 0; j < n_; ++j) {
     for (int c = 0; c < n_; ++c)
       if (pq(j, c)) q_[j * n_ + c] = add(j, problem.nodeX(problem.qState(c)));
@@ -49,7 +41,7 @@ void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
   for (int i = 0; i < m_; ++i)
     for (int c : dyn.muscles()[i].coordinates)
       muscleState_[c * m_ + i] =
-          add(c, problem.nodeX(compliant_[i] ? problem.tendonState(i) : problem.activationState(i)));
+          add(c, problem.nodeX(problem.compliant(i) ? problem.tendonState(i) : problem.activationState(i)));
   for (int k = 0; k < k_; ++k) {
     const int c = dyn.motors()[k].coordinate;
     motor_[c * k_ + k] = add(c, problem.nodeX(problem.motorState(k)));
@@ -63,7 +55,7 @@ void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
   tendonF_.assign(m_, -1);
   tendonFdot_.assign(m_, -1);
   for (int i = 0; i < m_; ++i) {
-    if (!compliant_[i]) continue;
+    if (!problem.compliant(i)) continue;
     const auto& mu = dyn.muscles()[i];
     const int row = static_cast<int>(rows_.size());
     rows_.push_back({"tendon equilibrium " + mu.name, ocp::Bounds::fixed(0.0), 1.0});
@@ -87,22 +79,23 @@ void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
     rows_.push_back({"excitation >= 0 " + mu.name, ocp::Bounds(0.0, ocp::kInfinity), 1.0 / mu.timeConstants.activation});
     rows_.push_back({"excitation <= 1 " + mu.name, ocp::Bounds(-ocp::kInfinity, 0.0), 1.0 / mu.timeConstants.activation});
     const int up = lo + 1;
-    lowerA_.push_back(add(lo, problem.nodeX(activationState_[i])));
-    lowerAdot_.push_back(add(lo, problem.nodeU(activationRate_[i])));
-    upperA_.push_back(add(up, problem.nodeX(activationState_[i])));
-    upperAdot_.push_back(add(up, problem.nodeU(activationRate_[i])));
+    lowerA_.push_back(add(lo, problem.nodeX(problem.activationState(i))));
+    lowerAdot_.push_back(add(lo, problem.nodeU(problem.activationRateControl(i))));
+    upperA_.push_back(add(up, problem.nodeX(problem.activationState(i))));
+    upperAdot_.push_back(add(up, problem.nodeU(problem.activationRateControl(i))));
   }
 }
 
 void MusculoskeletalConstraints::evaluate(const GaitNode& node, double* g, double* J) const {
   const MusculoskeletalDynamics::Data& d = node.dynamics;
-  const auto& muscles = node.problem.dynamics().muscles();
+  const GaitProblem& problem = node.problem;
+  const auto& muscles = problem.dynamics().muscles();
   for (int j = 0; j < n_; ++j) g[j] = d.skeletalResidual[j];
   for (int i = 0; i < m_; ++i)
-    if (compliant_[i]) g[tendonRow_[i]] = d.tendonResidual[i];
+    if (tendonRow_[i] >= 0) g[tendonRow_[i]] = d.tendonResidual[i];
   for (int i = 0; i < m_; ++i) {
-    const auto c = muscle::activationConstraints(muscles[i].timeConstants, node.x[activationState_[i]],
-                                                 node.u[activationRate_[i]]);
+    const auto c = muscle::activationConstraints(muscles[i].timeConstants, node.x[problem.activationState(i)],
+                                                 node.u[problem.activationRateControl(i)]);
     g[rowActivation_ + 2 * i] = c.lower;
     g[rowActivation_ + 2 * i + 1] = c.upper;
     if (J) {
@@ -123,12 +116,12 @@ void MusculoskeletalConstraints::evaluate(const GaitNode& node, double* g, doubl
   for (int j = 0; j < n_; ++j)
     for (int i = 0; i < m_; ++i)
       if (muscleState_[j * m_ + i] >= 0)
-        J[muscleState_[j * m_ + i]] = compliant_[i] ? d.dR_dNormTendonForce(j, i) : d.dR_dActivation(j, i);
+        J[muscleState_[j * m_ + i]] = problem.compliant(i) ? d.dR_dNormTendonForce(j, i) : d.dR_dActivation(j, i);
   for (int j = 0; j < n_; ++j)
     for (int k = 0; k < k_; ++k)
       if (motor_[j * k_ + k] >= 0) J[motor_[j * k_ + k]] = d.dR_dMotorActivation(j, k);
   for (int i = 0; i < m_; ++i) {
-    if (!compliant_[i]) continue;
+    if (tendonRow_[i] < 0) continue;
     for (const auto& [c, e] : tendonQ_[i]) J[e] = d.dT_dq(i, c);
     for (const auto& [c, e] : tendonQdot_[i]) J[e] = d.dT_dqdot(i, c);
     J[tendonA_[i]] = d.dT_dActivation[i];

@@ -27,8 +27,6 @@ private:
   std::vector<std::vector<std::pair<int, int>>> tendonQ_, tendonQdot_;
   std::vector<int> tendonRow_, tendonA_, tendonF_, tendonFdot_;
   std::vector<int> lowerA_, lowerAdot_, upperA_, upperAdot_;
-  std::vector<bool> compliant_;
-  std::vector<int> activationState_, activationRate_;
 };
 
 }  // namespace predgait::gait

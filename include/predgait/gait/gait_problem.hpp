@@ -116,7 +116,7 @@ public:
   /// dynamic-similarity relation lambda = 2.3 h (v^2 / (g h))^0.3.
   double guessedDuration() const;
   /// Hip height standing (the highest joint just below the floating base).
-  double hipHeight() const;
+  double hipHeight() const { return hipHeight_; }
   /// The default posture with the vertical floating-base translation set so
   /// the lowest contact sphere touches the ground: the cold start's posture.
   Eigen::VectorXd standingPosture() const;
@@ -126,6 +126,7 @@ public:
   void evaluateEndpoint(const ocp::EndpointInput& in, ocp::EndpointOutput& out, ocp::Workspace* ws) const override;
 
 private:
+  double computeHipHeight() const;
   void declareVariables();
   void declareGoalsAndConstraints();
   void declareBoundary();
@@ -144,7 +145,6 @@ private:
   // Bound goals and constraints, each with where its values start.
   std::vector<std::unique_ptr<Goal>> goals_;
   std::vector<int> goalEntry_;  ///< first integrand-Jacobian entry
-  bool goalsNeedDynamicsJacobian_ = false;
   std::vector<std::unique_ptr<PathConstraint>> constraints_;
   std::vector<int> constraintRow_, constraintEntry_;
   int maxConstraintRows_ = 0;

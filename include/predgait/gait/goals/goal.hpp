@@ -47,14 +47,14 @@ struct BodyPoint {
 /// One node as goals and constraints see it: its variables (physical
 /// units, laid out as GaitProblem::qState and friends say) and the
 /// musculoskeletal dynamics evaluated there (kinematics in dynamics.tree,
-/// MTU states, passive torques). The dynamics' partial blocks are filled
-/// only when withJacobian is true.
+/// MTU geometry and states, passive torques). The dynamics' partial blocks
+/// are filled only when the path Jacobian is wanted, so goals' gradients
+/// must not read them.
 struct GaitNode {
   const GaitProblem& problem;
   const double* x;
   const double* u;
   const MusculoskeletalDynamics::Data& dynamics;
-  bool withJacobian;
 };
 
 /// A parameter as it is written in a problem file: key and JSON text.
@@ -93,9 +93,6 @@ public:
   /// L at a node and, if gradient is not null, dL/d(columns()) into
   /// gradient[0 .. columns().size()).
   virtual double evaluate(const GaitNode& node, double* gradient) const = 0;
-  /// True if evaluate needs the dynamics' partial blocks for its gradient
-  /// (the problem then evaluates them for objective gradients too).
-  virtual bool gradientNeedsDynamicsJacobian() const { return false; }
 
   double weight = 1.0;
   DivideBy divideBy = DivideBy::Distance;
