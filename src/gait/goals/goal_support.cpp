@@ -1,6 +1,6 @@
 #include "goal_support.hpp"
 
-#include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "predgait/gait/gait_problem.hpp"
 #include "predgait/multibody/stations.hpp"
@@ -8,20 +8,8 @@
 namespace predgait::gait::goal_support {
 
 std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned char>(c));
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  // Invalid UTF-8 (a name from a Latin-1 file) becomes U+FFFD rather than an exception.
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string bodyPointJson(const BodyPoint& p) {

@@ -51,9 +51,6 @@ inline GoalParameter quoted(const std::string& key, const std::string& v) { retu
 /// {"link": ..., "point": [x, y, z]} as JSON text.
 std::string bodyPointJson(const BodyPoint& p);
 
-}  // namespace predgait::gait::goal_support
-
-namespace predgait::gait::goal_support {
 
 /// The tree station of a body point; an unknown link is an error naming
 /// `owner` (e.g. "goal midline").
