@@ -20,6 +20,7 @@
 #include "predgait/solver/derivative_checker.hpp"
 #include "predgait/model/model_parser.hpp"
 #include "coupled_knees.hpp"
+#include "study_file_errors.hpp"
 
 namespace gait = predgait::gait;
 namespace fs = std::filesystem;
@@ -171,30 +172,10 @@ TEST(GaitProblem, CoupledAxesThatDoNotMirrorAreAClearError) {
   }
 }
 
-namespace {
-fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("predgait_gait_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-void expectStudyFileError(const std::string& json, const std::string& fragment, int line = 0) {
-  const fs::path f = scratch() / "problem.json";
-  std::ofstream(f) << json;
-  try {
-    gait::readGaitStudyFile(f.string());
-    ADD_FAILURE() << "no error for " << json;
-  } catch (const predgait::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("problem.json"), std::string::npos) << e.what();
-    if (line > 0) {
-      EXPECT_EQ(e.where().line, line) << e.what();
-    }
-  }
-}
-}  // namespace
+using predgait::testing::expectStudyFileError;
 
 TEST(GaitStudyFile, ReadsAWholeProblem) {
-  const fs::path f = scratch() / "walk.json";
+  const fs::path f = predgait::testing::gaitScratchFolder() / "walk.json";
   std::ofstream(f) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.3, "mesh": {"intervals": 20, "scheme": "trapezoidal", "continuation": [5, 10]},
     "muscle_model": "simple", "simple_muscle": {"max_force_body_weights": 2.0},
     "objective": [{"goal": "muscle_activation", "weight": 2, "exponent": 2},

@@ -24,6 +24,7 @@
 #include "predgait/multibody/stations.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
+#include "study_file_errors.hpp"
 
 namespace gait = predgait::gait;
 namespace fs = std::filesystem;
@@ -420,44 +421,30 @@ TEST(Goals, BadGoalsAreClearErrorsBeforeSolving) {
 }
 
 namespace {
-fs::path scratchFile(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("predgait_goals_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
+fs::path scratchFile(const std::string& name) { return predgait::testing::gaitScratchFolder() / name; }
 std::string problemFile(const std::string& objective, const std::string& extra = "") {
   return R"({"model": "biped3d/biped3d.urdf", "speed": 1.2, "objective": )" + objective + extra + "}";
 }
-void expectFileError(const std::string& text, const std::string& fragment) {
-  const fs::path f = scratchFile("bad.json");
-  std::ofstream(f) << text;
-  try {
-    gait::readGaitStudyFile(f.string());
-    ADD_FAILURE() << "no error for " << text;
-  } catch (const predgait::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
-  }
-}
+using predgait::testing::expectStudyFileError;
 }  // namespace
 
 TEST(Goals, ProblemFileErrorsNameTheFileAndTheKey) {
-  expectFileError(problemFile(R"([{"goal": "muscle_effort"}])"), "unknown goal \"muscle_effort\"");
-  expectFileError(problemFile(R"([{"goal": "muscle_activation", "weight": -1}])"), "objective[0].weight");
-  expectFileError(problemFile(R"([{"goal": "muscle_activation", "exponent": -3}])"), "objective[0].exponent");
-  expectFileError(problemFile(R"([{"goal": "muscle_activation", "divide_by": "distanse"}])"), "objective[0].divide_by");
-  expectFileError(problemFile(R"([{"goal": "muscle_activation", "exponet": 2}])"), "objective[0].exponet");
-  expectFileError(problemFile(R"([{"weight": 1}])"), "objective[0].goal");
-  expectFileError(problemFile(R"([])"), "objective");
-  expectFileError(problemFile(R"([{"goal": "midline", "points": [{"link": "head", "pont": [0, 0, 0]}]}])"),
+  expectStudyFileError(problemFile(R"([{"goal": "muscle_effort"}])"), "unknown goal \"muscle_effort\"");
+  expectStudyFileError(problemFile(R"([{"goal": "muscle_activation", "weight": -1}])"), "objective[0].weight");
+  expectStudyFileError(problemFile(R"([{"goal": "muscle_activation", "exponent": -3}])"), "objective[0].exponent");
+  expectStudyFileError(problemFile(R"([{"goal": "muscle_activation", "divide_by": "distanse"}])"), "objective[0].divide_by");
+  expectStudyFileError(problemFile(R"([{"goal": "muscle_activation", "exponet": 2}])"), "objective[0].exponet");
+  expectStudyFileError(problemFile(R"([{"weight": 1}])"), "objective[0].goal");
+  expectStudyFileError(problemFile(R"([])"), "objective");
+  expectStudyFileError(problemFile(R"([{"goal": "midline", "points": [{"link": "head", "pont": [0, 0, 0]}]}])"),
                   "objective[0].points[0].pont");
-  expectFileError(problemFile(R"([{"goal": "slack"}])", R"(, "path_constraints": [{"constraint": "feet_apart"}])"),
+  expectStudyFileError(problemFile(R"([{"goal": "slack"}])", R"(, "path_constraints": [{"constraint": "feet_apart"}])"),
                   "unknown path constraint \"feet_apart\"");
-  expectFileError(problemFile(R"([{"goal": "slack"}])",
+  expectStudyFileError(problemFile(R"([{"goal": "slack"}])",
                               R"(, "path_constraints": [{"constraint": "point_distance", "a": {"link": "foot_r"}, "b": {"link": "foot_l"}}])"),
                   "path_constraints[0].minimum");
-  expectFileError(problemFile(R"([{"goal": "slack"}])", R"(, "weights": {"activation": 1})"), "\"weights\"");
-  expectFileError(problemFile(R"([{"goal": "slack"}])", R"(, "midline_goals": [])"), "\"midline_goals\"");
+  expectStudyFileError(problemFile(R"([{"goal": "slack"}])", R"(, "weights": {"activation": 1})"), "\"weights\"");
+  expectStudyFileError(problemFile(R"([{"goal": "slack"}])", R"(, "midline_goals": [])"), "\"midline_goals\"");
 }
 
 TEST(Goals, ProblemFileGoalNamingWhatTheModelLacksFailsBeforeSolving) {
