@@ -30,6 +30,7 @@
 #pragma GCC diagnostic pop
 
 #include "predgait/core/error.hpp"
+#include "predgait/core/text_numbers.hpp"
 
 namespace predgait::solver {
 
@@ -61,17 +62,25 @@ protected:
 // Ipopt's message as one line: whitespace runs collapsed.
 std::string oneLine(const std::string& s) {
   std::string out;
-  bool space = false;
-  for (char c : s) {
-    if (c == '\n' || c == '\r' || c == '\t' || c == ' ') {
-      space = !out.empty();
-      continue;
-    }
-    if (space) out += ' ';
-    space = false;
-    out += c;
+  for (std::string_view word : text::splitWhitespace(s)) {
+    if (!out.empty()) out += ' ';
+    out += word;
   }
   return out;
+}
+
+// What Ipopt said, for an error message.
+std::string capturedReason(const CaptureJournal& capture) {
+  return capture.text.empty() ? std::string("(no reason given)") : oneLine(capture.text);
+}
+
+// An application whose console prints nothing: rejected options are
+// reported by our exceptions, not on Ipopt's console.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> quietApplication() {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::SmartPtr<Ipopt::Journal> console = app->Jnlst()->GetJournal("console");
+  if (IsValid(console)) console->SetAllPrintLevels(Ipopt::J_NONE);
+  return app;
 }
 
 // ------------------------------------------------------- SIGINT, SIGTERM
@@ -537,21 +546,14 @@ int IpoptSolver::applyOptions(Ipopt::IpoptApplication& app) const {
   return printLevel;
 }
 
-void IpoptSolver::checkOptions() const {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::SmartPtr<Ipopt::Journal> console = app->Jnlst()->GetJournal("console");
-  if (IsValid(console)) console->SetAllPrintLevels(Ipopt::J_NONE);
-  applyOptions(*app);
-}
+void IpoptSolver::checkOptions() const { applyOptions(*quietApplication()); }
 
 SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
   if (start.size() != nlp.numVariables())
     throw Error("ipopt: the starting point has " + std::to_string(start.size()) + " entries, the NLP " +
                 std::to_string(nlp.numVariables()) + " variables");
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  // Rejected options are reported by our exception, not on Ipopt's console.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quietApplication();
   Ipopt::SmartPtr<Ipopt::Journal> console = app->Jnlst()->GetJournal("console");
-  if (IsValid(console)) console->SetAllPrintLevels(Ipopt::J_NONE);
   // Ipopt's own messages (why an option is refused when the solve starts)
   // are kept for SolveResult::error instead of being lost with the console.
   Ipopt::SmartPtr<CaptureJournal> capture = new CaptureJournal();
@@ -575,8 +577,7 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
     ctx.result.status = fromIpopt(status);
     ctx.result.statusText = toString(ctx.result.status);
     ctx.result.x = start;
-    ctx.result.error = "ipopt could not start: " +
-                       (capture->text.empty() ? std::string("(no reason given)") : oneLine(capture->text));
+    ctx.result.error = "ipopt could not start: " + capturedReason(*capture);
     return ctx.result;
   }
 
@@ -598,7 +599,7 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
   r.statusText = toString(r.status);
   r.converged = r.status == IpoptStatus::SolveSucceeded || r.status == IpoptStatus::SolvedToAcceptableLevel;
   if (r.status == IpoptStatus::InvalidOption && r.error.empty())
-    r.error = "ipopt refused an option: " + (capture->text.empty() ? std::string("(no reason given)") : oneLine(capture->text));
+    r.error = "ipopt refused an option: " + capturedReason(*capture);
   if (r.converged) r.interrupted = false;
   if (!ctx.finalized || r.x.size() != nlp.numVariables())
     r.x = ctx.haveLastIterate ? ctx.lastIterate : start;
