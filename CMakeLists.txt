@@ -113,7 +113,9 @@ predgait_concept(geometry DEPENDS core numdiff multibody muscle model)
 predgait_concept(opensim DEPENDS core multibody muscle model PRIVATE tinyxml2::tinyxml2)
 predgait_concept(io DEPENDS core model)
 predgait_concept(simulation DEPENDS core multibody contact model io)
-predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry solver ocp io
+predgait_concept(view DEPENDS core multibody model geometry io PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+include(cmake/viewerAssets.cmake)  # view.html's three.js bundle, built with npm into the build tree
+predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry solver ocp io view
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 add_library(predgait INTERFACE)

@@ -72,3 +72,19 @@ endif()
 if(TARGET test_cli AND TARGET planar_walker_drop AND TARGET tinamou_max_speed)
   add_dependencies(test_cli planar_walker_drop tinamou_max_speed)
 endif()
+
+# The viewer page in headless chromium (tests/view/browser_test.py): the
+# page of a prescribed tinamou cycle, written by test_view's fixture test;
+# skipped (exit 77) where chromium is not installed.
+if(TARGET test_view)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME view.browser_fixture COMMAND test_view --gtest_filter=ViewBrowserFixture.*)
+    set_tests_properties(view.browser_fixture PROPERTIES LABELS "view" FIXTURES_SETUP view_browser_page
+      ENVIRONMENT "PREDGAIT_VIEW_FIXTURE=${PROJECT_BINARY_DIR}/view-browser-fixture")
+    add_test(NAME view.browser_renders_the_page COMMAND ${Python3_EXECUTABLE}
+      ${CMAKE_CURRENT_SOURCE_DIR}/view/browser_test.py ${PROJECT_BINARY_DIR}/view-browser-fixture/view.html)
+    set_tests_properties(view.browser_renders_the_page PROPERTIES LABELS "view" FIXTURES_REQUIRED view_browser_page
+      SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+endif()

@@ -1,15 +1,21 @@
 // predgait convert IN.osim OUT.urdf [--ignore NAME ...]: imports an OpenSim
 // model and writes the equivalent predgait model file (URDF + predgait
-// extensions). The written file is read back and built before the command
-// reports success, so a converted file always loads.
+// extensions). predgait convert MODEL OUT.osim: exports a model (a predgait
+// model file, or an .osim) as an OpenSim 4 model. Either way the written
+// file is read back and built before the command reports success, so a
+// converted file always loads.
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
+#include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_parser.hpp"
 #include "predgait/model/model_writer.hpp"
+#include "predgait/core/text_numbers.hpp"
+#include "predgait/opensim/osim_exporter.hpp"
 #include "predgait/opensim/osim_importer.hpp"
 
 namespace predgait::cli {
@@ -18,8 +24,10 @@ int runConvert(const Args& given) {
   Args args = given;
   if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
     std::cout << "usage: predgait convert IN.osim OUT.urdf [--ignore NAME ...]\n"
+                 "       predgait convert MODEL OUT.osim [--ignore NAME ...]\n"
                  "  Writes an OpenSim model as a predgait model file, leaving out the named components\n"
-                 "  (docs/opensim-import.md). OUT must not be IN.\n";
+                 "  (docs/opensim-import.md); or a model (.urdf or .osim) as an OpenSim 4 model\n"
+                 "  (docs/opensim-import.md, \"Export\"). OUT must not be IN.\n";
     return 0;
   }
   OsimImportOptions options;
@@ -34,12 +42,24 @@ int runConvert(const Args& given) {
   if (args[0] == args[1] || std::filesystem::equivalent(args[0], args[1], ec))
     throw Error(args[1] + ": is the input model itself; refusing to overwrite it (choose another output name)");
   if (std::filesystem::is_directory(args[1], ec)) throw Error(args[1] + ": is a folder; give the output file's name");
-  const ModelSpec spec = importOsimFile(args[0], options);
+  const bool toOsim = text::endsWith(args[1], ".osim"), fromOsim = text::endsWith(args[0], ".osim");
+  if (!toOsim && !fromOsim) throw Error(args[0] + ": convert reads an .osim model, or writes one (OUT.osim)");
+  if (!fromOsim && !options.ignore.empty())
+    throw Error("--ignore leaves out components of an .osim model; " + args[0] + " is a predgait model file");
+  const ModelSpec spec = fromOsim ? importOsimFile(args[0], options) : parseModelFile(args[0]);
   const Model model(spec);  // refuse what would not load
-  writeModelFile(spec, args[1]);
-  const Model written(parseModelFile(args[1]));
-  std::cout << "wrote " << args[1] << ": model " << written.name() << ", " << written.numCoordinates()
-            << " coordinates, " << written.bodies().size() - 1 << " bodies (" << written.totalMass() << " kg), "
+  std::unique_ptr<Model> written;
+  if (toOsim) {
+    // Read back through the importer before anything is written.
+    const std::string osim = exportOsimString(spec);
+    written = std::make_unique<Model>(importOsimString(osim, args[1]));
+    writeFileAtomically(args[1], osim);
+  } else {
+    writeModelFile(spec, args[1]);
+    written = std::make_unique<Model>(parseModelFile(args[1]));
+  }
+  std::cout << "wrote " << args[1] << ": model " << written->name() << ", " << written->numCoordinates()
+            << " coordinates, " << written->bodies().size() - 1 << " bodies (" << written->totalMass() << " kg), "
             << spec.muscles.size() << " muscles, " << spec.contacts.size() << " contacts, " << spec.motors.size()
             << " motors\n";
   for (const IgnoredComponentSpec& c : spec.ignoredComponents)

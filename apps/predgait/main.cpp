@@ -75,6 +75,8 @@ const char* kUsage =
     "                        the named components (docs/opensim-import.md)\n"
     "  solve PROBLEM_FILE --out DIR   (--print-problem: the goals and constraints, without solving)\n"
     "                        predict a gait (docs/problem-file.md); writes summary.json, .sto/.mot, CSV, SVG\n"
+    "  view OUT_DIR [--html FILE] [--model MODEL]\n"
+    "                        write the results folder's animated 3D viewer page (docs/viewer.md)\n"
     "  check-derivatives PROBLEM_FILE [--tolerance X]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"
     "  --version             print the version\n"
@@ -100,7 +102,8 @@ int main(int argc, char** argv) {
   }
   const std::map<std::string, int (*)(const Args&)> verbs = {
       {"info", &runInfo}, {"fit-muscles", &runFitMuscles},
-      {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert}};
+      {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert},
+      {"view", &runView}};
   const auto found = verbs.find(verb);
   if (found == verbs.end()) {
     std::cerr << "predgait: unknown command '" << verb << "'\n" << kUsage;

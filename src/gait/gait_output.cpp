@@ -13,6 +13,8 @@
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/io/svg_plot.hpp"
 #include "predgait/io/time_series.hpp"
+#include "predgait/model/model_writer.hpp"
+#include "predgait/view/view_page.hpp"
 
 namespace fs = std::filesystem;
 
@@ -154,6 +156,7 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
 std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   nlohmann::json j;
   j["model"] = problem.model().name();
+  j["model_file"] = problem.model().spec().file;  // the model as solved is copied beside: model.urdf
   j["muscle_model"] = problem.dynamics().hasTendonStates() ? "hill" : "simple";
   j["status"] = s.solve.status;
   j["converged"] = s.solve.converged;
@@ -239,6 +242,10 @@ void writeGaitSolution(const GaitSolution& s, const GaitProblem& problem, const 
     writeStorageFile(folder + "/half_cycle.sto", h);
   }
   writePlots(s, problem, folder);
+  // The model as solved, and the 3D viewer page built from the files above
+  // (the same code path as `predgait view`).
+  writeModelFile(model.spec(), folder + "/" + view::resultsModelFileName());
+  view::writeViewPage(folder, folder + "/view.html");
   // The summary last: its presence says the rest is complete.
   writeFileAtomically(folder + "/summary.json", gaitSummaryJson(s, problem));
 }

@@ -255,15 +255,12 @@ void settleChainedWraps(const multibody::TreeData& data, const MusclePath& path,
   }
   throw WrapNotConverged("muscle " + path.name + ": the wraps over consecutive surfaces did not settle in 200 rounds");
 }
-}  // namespace
 
-void evaluatePath(const Model& model, const multibody::TreeData& data, const MusclePath& path,
-                  const Eigen::VectorXd& q, PathGeometry& out, const Eigen::VectorXd* qdot) {
-  const int n = model.numCoordinates();
-  out.length = 0.0;
-  out.lengtheningSpeed = 0.0;
-  out.momentArms.setZero(n);
-  out.contacts.clear();
+
+// The path's vertices at q: its active points with each wrap's tangent
+// points inserted where the wrap acts; `result` gets each wrap's outcome.
+std::vector<Vertex> pathVertices(const Model& model, const multibody::TreeData& data, const MusclePath& path,
+                                 const Eigen::VectorXd& q, std::vector<SurfaceWrap>& result) {
   std::vector<Vertex> v;
   v.reserve(path.points.size() + 2 * path.wraps.size());
   for (size_t i = 0; i < path.points.size(); ++i)
@@ -274,10 +271,33 @@ void evaluatePath(const Model& model, const multibody::TreeData& data, const Mus
       x.ground = multibody::stationPosition(data, x.point.station);
       v.push_back(x);
     }
+  result.assign(path.wraps.size(), SurfaceWrap());
+  for (int w = 0; w < static_cast<int>(path.wraps.size()); ++w) applyWrap(data, path, w, v, result);
+  if (!path.wraps.empty()) settleChainedWraps(data, path, v, result);
+  return v;
+}
+}  // namespace
+
+std::vector<Eigen::Vector3d> pathPolyline(const Model& model, const multibody::TreeData& data,
+                                          const MusclePath& path, const Eigen::VectorXd& q) {
+  std::vector<SurfaceWrap> result;
+  const std::vector<Vertex> v = pathVertices(model, data, path, q, result);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(v.size());
+  for (const Vertex& x : v) out.push_back(x.ground);
+  return out;
+}
+
+void evaluatePath(const Model& model, const multibody::TreeData& data, const MusclePath& path,
+                  const Eigen::VectorXd& q, PathGeometry& out, const Eigen::VectorXd* qdot) {
+  const int n = model.numCoordinates();
+  out.length = 0.0;
+  out.lengtheningSpeed = 0.0;
+  out.momentArms.setZero(n);
+  out.contacts.clear();
+  std::vector<SurfaceWrap> result;
+  std::vector<Vertex> v = pathVertices(model, data, path, q, result);
   if (!path.wraps.empty()) {
-    std::vector<SurfaceWrap> result(path.wraps.size());
-    for (int w = 0; w < static_cast<int>(path.wraps.size()); ++w) applyWrap(data, path, w, v, result);
-    settleChainedWraps(data, path, v, result);
     for (size_t k = 0; k + 1 < v.size(); ++k)
       if (isArc(v, k))
         out.contacts.push_back(WrapContact{v[k].wrap, v[k].ground, v[k + 1].ground, result[v[k].wrap].arcLength});

@@ -10,6 +10,7 @@
 // from OpenSim's body frame, everything fixed in that body is re-expressed
 // in the link frame. Semantics and mappings: docs/opensim-import.md.
 #include "predgait/opensim/osim_importer.hpp"
+#include "osim_limit_force.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -965,6 +966,7 @@ private:
     else if (tag == "HuntCrossleyForce") importHuntCrossley(f);
     else if (tag == "CoordinateActuator") importActuator(f);
     else if (tag == "CoordinateLimitForce") importLimitForce(f);
+    else if (tag == "ExpressionBasedCoordinateForce") importPassiveTorque(f);
     else if (isForceTag(tag))
       unsupported(f, "predgait imports DeGrooteFregly2016Muscle, Thelen2003Muscle, Millard2012EquilibriumMuscle, "
                      "SmoothSphereHalfSpaceForce, HuntCrossleyForce, CoordinateActuator and CoordinateLimitForce; "
@@ -1464,6 +1466,23 @@ private:
       t.lowerRate = 1.0 / transition;
     }
     c->limitTorque = t;
+  }
+
+  // predgait's own passive torque, as the exporter writes it
+  // (osim_limit_force.hpp); any other expression is not supported.
+  void importPassiveTorque(const XMLElement* f) {
+    const std::optional<PassiveTorque> p = parsePassiveTorqueExpression(stringOf(f, "expression"));
+    if (!p)
+      unsupported(f, "an ExpressionBasedCoordinateForce whose <expression> is not predgait's passive-torque form "
+                     "(docs/opensim-import.md, \"Export\"); leave it out with --ignore " + nameOf(f));
+    CoordinateSpec* c = findCoordinate(actuatedCoordinate(f));
+    if (c->damping != 0.0 || c->limitTorque)
+      fail(f, component(f), "coordinate " + inQuotes(c->name) + " already has damping or a limit torque");
+    c->damping = p->damping;
+    if (p->limit) {
+      c->limitTorque = *p->limit;
+      c->limitTorque->where = SourceLocation{file_, f->GetLineNum()};
+    }
   }
 
   std::string file_;

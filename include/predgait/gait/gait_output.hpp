@@ -18,7 +18,8 @@ namespace predgait::gait {
 ///   muscles.sto, motors.sto, ground_reactions.mot, contact_forces.sto,
 ///   center_of_mass.sto, angular_momentum.sto, half_cycle.sto (warm start),
 ///   csv/<table>.csv, and plots grf.svg, joint_angles.svg, activations.svg,
-///   com_energy.svg, angular_momentum.svg. (runGaitStudy calls this on a
+///   com_energy.svg, angular_momentum.svg, the model as solved (model.urdf)
+///   and the 3D viewer page view.html (view/view_page.hpp). (runGaitStudy calls this on a
 ///   staging folder and swaps it into place whole, adding .predgait-results:
 ///   results_folder.hpp.)
 void writeGaitSolution(const GaitSolution& solution, const GaitProblem& problem, const std::string& folder);

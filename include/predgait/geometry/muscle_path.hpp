@@ -91,6 +91,13 @@ struct PathGeometry {
 void evaluatePath(const Model& model, const multibody::TreeData& data, const MusclePath& path,
                   const Eigen::VectorXd& q, PathGeometry& out, const Eigen::VectorXd* qdot = nullptr);
 
+/// The path as drawn at q (forwardKinematics(q) having run on data): its
+/// active points and, where a wrap acts, the wrap's two tangent points, in
+/// path order, in ground. (The arc over the surface between the tangent
+/// points is not sampled.)
+std::vector<Eigen::Vector3d> pathPolyline(const Model& model, const multibody::TreeData& data,
+                                          const MusclePath& path, const Eigen::VectorXd& q);
+
 /// The same for a path whose points are all fixed (no q needed); throws
 /// predgait::Error for a path with conditional or moving points.
 void evaluatePath(const Model& model, const multibody::TreeData& data, const MusclePath& path,

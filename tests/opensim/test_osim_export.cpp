@@ -1,0 +1,204 @@
+// The OpenSim export (opensim/osim_exporter.hpp) is the importer's inverse:
+// a model exported and imported again is the same model (masses,
+// coordinates, ranges, mirror map, muscle lengths and moment arms at random
+// postures), and what OpenSim cannot represent is refused by name.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "predgait/core/error.hpp"
+#include "predgait/geometry/muscle_path.hpp"
+#include "predgait/model/model.hpp"
+#include "predgait/model/model_locator.hpp"
+#include "predgait/model/model_parser.hpp"
+#include "predgait/multibody/kinematics.hpp"
+#include "predgait/opensim/osim_exporter.hpp"
+#include "predgait/opensim/osim_importer.hpp"
+
+namespace predgait {
+namespace {
+
+ModelSpec tinamou() { return parseModelFile(findModelFile("tinamou/tinamou.urdf")); }
+
+ModelSpec roundTrip(const ModelSpec& spec) { return importOsimString(exportOsimString(spec), "exported.osim"); }
+
+// Lengths and moment arms of every muscle of `a` and `b` (the same model by
+// names) at `postures` random postures within the coordinate ranges.
+void expectSamePaths(const Model& a, const Model& b, int postures, double tolerance) {
+  ASSERT_EQ(a.numCoordinates(), b.numCoordinates());
+  std::vector<int> inB(a.numCoordinates());
+  for (int i = 0; i < a.numCoordinates(); ++i) {
+    inB[i] = b.findCoordinate(a.coordinate(i).name);
+    ASSERT_GE(inB[i], 0) << a.coordinate(i).name;
+  }
+  const std::vector<geometry::MusclePath> pa = geometry::musclePaths(a), pb = geometry::musclePaths(b);
+  ASSERT_EQ(pa.size(), pb.size());
+  std::mt19937 rng(16);
+  multibody::TreeData da(a.tree()), db(b.tree());
+  double worst = 0.0;
+  for (int s = 0; s < postures; ++s) {
+    Eigen::VectorXd qa(a.numCoordinates()), qb(b.numCoordinates());
+    for (int i = 0; i < a.numCoordinates(); ++i) {
+      const Coordinate& c = a.coordinate(i);
+      const double lo = std::max(c.lower, -3.0), hi = std::min(c.upper, 3.0);
+      qa[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      qb[inB[i]] = qa[i];
+    }
+    multibody::forwardKinematics(a.tree(), da, qa);
+    multibody::forwardKinematics(b.tree(), db, qb);
+    for (size_t m = 0; m < pa.size(); ++m) {
+      ASSERT_EQ(pa[m].name, pb[m].name);
+      geometry::PathGeometry ga, gb;
+      geometry::evaluatePath(a, da, pa[m], qa, ga);
+      geometry::evaluatePath(b, db, pb[m], qb, gb);
+      EXPECT_NEAR(ga.length, gb.length, tolerance) << pa[m].name << " posture " << s;
+      worst = std::max(worst, std::abs(ga.length - gb.length));
+      for (int i = 0; i < a.numCoordinates(); ++i) {
+        EXPECT_NEAR(ga.momentArms[i], gb.momentArms[inB[i]], tolerance)
+            << pa[m].name << " about " << a.coordinate(i).name << " posture " << s;
+        worst = std::max(worst, std::abs(ga.momentArms[i] - gb.momentArms[inB[i]]));
+      }
+    }
+  }
+  RecordProperty("worst_length_or_moment_arm_difference_m", std::to_string(worst));
+}
+
+TEST(OsimExport, TinamouRoundTripsThroughTheImporter) {
+  const ModelSpec spec = tinamou();
+  const ModelSpec back = roundTrip(spec);
+  const Model a(spec), b(back);
+  EXPECT_EQ(b.name(), a.name());
+  EXPECT_TRUE(back.ignoredComponents.empty());
+  // Bodies: masses, centres of mass, inertias.
+  ASSERT_EQ(a.bodies().size(), b.bodies().size());
+  for (const Body& x : a.bodies()) {
+    const int j = b.findBody(x.name);
+    ASSERT_GE(j, 0) << x.name;
+    const Body& y = b.body(j);
+    EXPECT_NEAR(x.mass, y.mass, 1e-15) << x.name;
+    EXPECT_LT((x.centerOfMass - y.centerOfMass).norm(), 1e-15) << x.name;
+    EXPECT_LT((x.inertia - y.inertia).norm(), 1e-15) << x.name;
+  }
+  EXPECT_NEAR(a.totalMass(), b.totalMass(), 1e-14);
+  // Coordinates: kinds, ranges, defaults, damping, limit torques, mirror map.
+  ASSERT_EQ(a.numCoordinates(), b.numCoordinates());
+  for (const Coordinate& x : a.coordinates()) {
+    const int j = b.findCoordinate(x.name);
+    ASSERT_GE(j, 0) << x.name;
+    const Coordinate& y = b.coordinate(j);
+    EXPECT_EQ(x.kind, y.kind) << x.name;
+    EXPECT_EQ(x.lower, y.lower) << x.name;
+    EXPECT_EQ(x.upper, y.upper) << x.name;
+    EXPECT_EQ(x.defaultValue, y.defaultValue) << x.name;
+    EXPECT_EQ(x.damping, y.damping) << x.name;
+    EXPECT_EQ(x.floatingBase, y.floatingBase) << x.name;
+    EXPECT_EQ(a.coordinate(x.mirror).name, b.coordinate(y.mirror).name) << x.name;
+    EXPECT_EQ(x.mirrorSign, y.mirrorSign) << x.name;
+    ASSERT_EQ(x.limitTorque.has_value(), y.limitTorque.has_value()) << x.name;
+    if (x.limitTorque) {
+      EXPECT_EQ(x.limitTorque->lowerAngle, y.limitTorque->lowerAngle) << x.name;
+      EXPECT_EQ(x.limitTorque->upperAngle, y.limitTorque->upperAngle) << x.name;
+      EXPECT_EQ(x.limitTorque->lowerGain, y.limitTorque->lowerGain) << x.name;
+      EXPECT_EQ(x.limitTorque->lowerRate, y.limitTorque->lowerRate) << x.name;
+      EXPECT_EQ(x.limitTorque->upperGain, y.limitTorque->upperGain) << x.name;
+      EXPECT_EQ(x.limitTorque->upperRate, y.limitTorque->upperRate) << x.name;
+    }
+  }
+  // Muscles, contacts, motors: every parameter.
+  ASSERT_EQ(spec.muscles.size(), back.muscles.size());
+  for (size_t m = 0; m < spec.muscles.size(); ++m) {
+    const MuscleSpec &x = spec.muscles[m], &y = back.muscles[m];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.path.size(), y.path.size()) << x.name;
+    EXPECT_EQ(x.maxIsometricForce, y.maxIsometricForce) << x.name;
+    EXPECT_EQ(x.optimalFiberLength, y.optimalFiberLength) << x.name;
+    EXPECT_EQ(x.tendonSlackLength, y.tendonSlackLength) << x.name;
+    EXPECT_EQ(x.pennationAngleAtOptimal, y.pennationAngleAtOptimal) << x.name;
+    EXPECT_EQ(x.maxContractionVelocity, y.maxContractionVelocity) << x.name;
+    EXPECT_EQ(x.activationTimeConstant, y.activationTimeConstant) << x.name;
+    EXPECT_EQ(x.deactivationTimeConstant, y.deactivationTimeConstant) << x.name;
+    EXPECT_NEAR(x.tendonStiffness, y.tendonStiffness, 1e-9 * x.tendonStiffness) << x.name;
+    EXPECT_EQ(x.fiberDamping, y.fiberDamping) << x.name;
+    EXPECT_EQ(x.rigidTendon, y.rigidTendon) << x.name;
+  }
+  ASSERT_EQ(spec.contacts.size(), back.contacts.size());
+  for (size_t c = 0; c < spec.contacts.size(); ++c) {
+    const ContactSpec &x = spec.contacts[c], &y = back.contacts[c];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.link, y.link);
+    EXPECT_EQ(x.center, y.center);
+    EXPECT_EQ(x.radius, y.radius);
+    EXPECT_EQ(x.stiffness, y.stiffness);
+    EXPECT_EQ(x.dissipation, y.dissipation);
+    EXPECT_EQ(x.staticFriction, y.staticFriction);
+    EXPECT_EQ(x.dynamicFriction, y.dynamicFriction);
+    EXPECT_EQ(x.viscousFriction, y.viscousFriction);
+    EXPECT_EQ(x.transitionVelocity, y.transitionVelocity);
+  }
+  EXPECT_EQ(spec.groundPlane.height, back.groundPlane.height);
+  ASSERT_EQ(spec.motors.size(), back.motors.size());
+  for (size_t i = 0; i < spec.motors.size(); ++i) {
+    EXPECT_EQ(spec.motors[i].coordinate, back.motors[i].coordinate);
+    EXPECT_EQ(spec.motors[i].optimalTorque, back.motors[i].optimalTorque);
+  }
+  expectSamePaths(a, b, 40, 1e-9);
+}
+
+TEST(OsimExport, WrapsConditionalAndMovingPointsRoundTrip) {
+  // The importer's own test models: cylinders, spheres, ellipsoids,
+  // conditional and moving points; exported and read back, the paths agree.
+  for (const char* file : {"wrapped_leg.osim", "mechanism.osim"}) {
+    SCOPED_TRACE(file);
+    const ModelSpec spec = importOsimFile(std::string(PREDGAIT_TEST_DATA_DIR) + "/good_osim/" + file);
+    const Model a(spec), b(roundTrip(spec));
+    EXPECT_NEAR(a.totalMass(), b.totalMass(), 1e-12);
+    expectSamePaths(a, b, 40, 1e-9);
+  }
+}
+
+TEST(OsimExport, IsDeterministic) {
+  const ModelSpec spec = tinamou();
+  EXPECT_EQ(exportOsimString(spec), exportOsimString(spec));
+}
+
+void expectRefused(const ModelSpec& spec, const std::string& part) {
+  try {
+    exportOsimString(spec);
+    ADD_FAILURE() << "exported a model OpenSim cannot represent (" << part << ")";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be exported to OpenSim"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST(OsimExport, RefusesWhatOpenSimCannotRepresent) {
+  {
+    // A translation after a rotation: the floating base turned, then moved.
+    ModelSpec spec = tinamou();
+    JointSpec& j = spec.joints.front();
+    std::rotate(j.axes.begin(), j.axes.begin() + 3, j.axes.end());
+    expectRefused(spec, "translates before it rotates");
+  }
+  {
+    ModelSpec spec = tinamou();
+    spec.muscles.front().restLength = 0.05;
+    expectRefused(spec, "simple MTU");
+  }
+  {
+    // A stated mirror partner the names do not imply.
+    ModelSpec spec = tinamou();
+    spec.muscles.front().mirror = spec.muscles.back().name;
+    expectRefused(spec, "mirror partner");
+  }
+  {
+    ModelSpec spec = tinamou();
+    PathPointSpec& p = spec.muscles.front().path.front();
+    p.condition = PathPointCondition{"knee_angle_r", -0.5, 0.5};
+    p.moving[0] = MovingComponent{"knee_angle_r", CoordinateFunction::linear(0.01, 0.0), {}};
+    expectRefused(spec, "both conditional and moving");
+  }
+}
+
+}  // namespace
+}  // namespace predgait
