@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "predgait/core/atomic_file.hpp"
@@ -100,7 +101,17 @@ private:
     for (MuscleSpec& m : derived.muscles) m.mirror.reset();
     for (ContactSpec& c : derived.contacts) c.mirror.reset();
     for (MotorSpec& m : derived.motors) m.mirror.reset();
-    const Model given(spec_), implied(derived);
+    const Model given(spec_);
+    std::unique_ptr<Model> made;
+    try {
+      made = std::make_unique<Model>(derived);
+    } catch (const Error& e) {
+      refuse(spec_.coordinates.empty() ? SourceLocation{spec_.file, 0} : spec_.coordinates.front().where,
+             "model " + spec_.name,
+             "its mirror map rests on stated mirror partners or signs, which OpenSim has no property for (without "
+             "them: " + std::string(e.what()) + ")");
+    }
+    const Model& implied = *made;
     for (int i = 0; i < given.numCoordinates(); ++i) {
       const Coordinate& a = given.coordinate(i);
       const Coordinate& b = implied.coordinate(i);

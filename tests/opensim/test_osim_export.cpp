@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <iostream>
 #include <random>
 
 #include "predgait/core/error.hpp"
@@ -15,6 +17,7 @@
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/opensim/osim_exporter.hpp"
 #include "predgait/opensim/osim_importer.hpp"
+#include "predgait_support/reference_data.hpp"
 
 namespace predgait {
 namespace {
@@ -61,7 +64,8 @@ void expectSamePaths(const Model& a, const Model& b, int postures, double tolera
       }
     }
   }
-  RecordProperty("worst_length_or_moment_arm_difference_m", std::to_string(worst));
+  ::testing::Test::RecordProperty("worst_length_or_moment_arm_difference_m", std::to_string(worst));
+  std::cout << "largest length / moment-arm difference: " << worst << " m\n";
 }
 
 TEST(OsimExport, TinamouRoundTripsThroughTheImporter) {
@@ -145,16 +149,30 @@ TEST(OsimExport, TinamouRoundTripsThroughTheImporter) {
   expectSamePaths(a, b, 40, 1e-9);
 }
 
-TEST(OsimExport, WrapsConditionalAndMovingPointsRoundTrip) {
-  // The importer's own test models: cylinders, spheres, ellipsoids,
-  // conditional and moving points; exported and read back, the paths agree.
-  for (const char* file : {"wrapped_leg.osim", "mechanism.osim"}) {
-    SCOPED_TRACE(file);
-    const ModelSpec spec = importOsimFile(std::string(PREDGAIT_TEST_DATA_DIR) + "/good_osim/" + file);
-    const Model a(spec), b(roundTrip(spec));
-    EXPECT_NEAR(a.totalMass(), b.totalMass(), 1e-12);
-    expectSamePaths(a, b, 40, 1e-9);
-  }
+TEST(OsimExport, WrapsRoundTrip) {
+  // The importer's wrap test model: cylinder, sphere and ellipsoid wraps.
+  const ModelSpec spec = importOsimFile(std::string(PREDGAIT_TEST_DATA_DIR) + "/good_osim/wrapped_leg.osim");
+  ASSERT_FALSE(spec.wraps.empty());
+  const Model a(spec), b(roundTrip(spec));
+  EXPECT_NEAR(a.totalMass(), b.totalMass(), 1e-12);
+  expectSamePaths(a, b, 40, 1e-9);
+}
+
+TEST(OsimExport, ConditionalAndMovingPointsRoundTrip) {
+  // OpenSim's 2D gait model (reference data): ConditionalPathPoints and
+  // MovingPathPoints (MultiplierFunction x SimmSpline), smooth contacts, a motor.
+  const std::string dir = referenceDataDir();
+  const std::string path = dir + "/opensim-2d-gait/2D_gait.osim";
+  if (dir.empty() || !std::filesystem::exists(path))
+    GTEST_SKIP() << "reference data absent: set PREDGAIT_REFERENCE_DATA to the folder holding opensim-2d-gait";
+  const ModelSpec spec = importOsimFile(path);
+  const ModelSpec back = roundTrip(spec);
+  const Model a(spec), b(back);
+  EXPECT_NEAR(a.totalMass(), b.totalMass(), 1e-12);
+  ASSERT_EQ(spec.contacts.size(), back.contacts.size());
+  ASSERT_EQ(spec.motors.size(), back.motors.size());
+  EXPECT_EQ(spec.motors[0].optimalTorque, back.motors[0].optimalTorque);
+  expectSamePaths(a, b, 40, 1e-9);
 }
 
 TEST(OsimExport, IsDeterministic) {
@@ -190,6 +208,19 @@ TEST(OsimExport, RefusesWhatOpenSimCannotRepresent) {
     ModelSpec spec = tinamou();
     spec.muscles.front().mirror = spec.muscles.back().name;
     expectRefused(spec, "mirror partner");
+  }
+  {
+    // The importer's mechanism: its mirror map exists only as stated (every
+    // coordinate its own mirror, sign +1), which OpenSim cannot carry.
+    ModelSpec spec = importOsimFile(std::string(PREDGAIT_TEST_DATA_DIR) + "/good_osim/mechanism.osim",
+                                    OsimImportOptions{{"pusher", "arm_wrap"}});
+    for (CoordinateSpec& c : spec.coordinates) c.mirror = c.name, c.mirrorSign = 1;
+    expectRefused(spec, "mirror");
+  }
+  {
+    // A moving path point along turned directions (the importer's coupled knee).
+    expectRefused(importOsimFile(std::string(PREDGAIT_TEST_DATA_DIR) + "/good_osim/coupled_knee.osim"),
+                  "turned against the link's axes");
   }
   {
     ModelSpec spec = tinamou();

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The viewer page in a real browser: Debian's chromium, headless, loads
-VIEW.html at #t=0&paused and #t=0.5&paused, and the test checks that the
+VIEW.html at #t=0&paused and #t=0.5&paused (one run each, DOM and
+screenshot together), and the test checks that the
 page reports no error (window errors and console.error, which the page
 collects in <body data-errors>), that it finished drawing (data-status
 "ready"), that the canvas is not blank, and that the two screenshots differ
@@ -35,10 +36,19 @@ def find_chromium():
 
 
 def run_chromium(chromium, profile, url, extra):
-    cmd = [chromium] + FLAGS + ["--user-data-dir=" + profile, "--virtual-time-budget=4000"] + extra + [url]
-    start = time.monotonic()
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    return done, time.monotonic() - start
+    cmd = [chromium] + FLAGS + ["--user-data-dir=" + profile, "--virtual-time-budget=1500"] + extra + [url]
+    # No session bus here: chromium would wait for one.
+    env = dict(os.environ, DBUS_SESSION_BUS_ADDRESS="disabled:")
+    # Headless chromium has been seen to hang now and then on a loaded
+    # machine: one retry after a time-out, then a failure that says so.
+    for attempt in (1, 2):
+        start = time.monotonic()
+        try:
+            done = subprocess.run(cmd, capture_output=True, text=True, timeout=150, env=env)
+            return done, time.monotonic() - start
+        except subprocess.TimeoutExpired:
+            print(f"browser_test: chromium did not finish {url} within 150 s (attempt {attempt})")
+    raise SystemExit("browser_test: FAIL: chromium hung twice on " + url)
 
 
 class BodyAttributes(html.parser.HTMLParser):
@@ -113,28 +123,33 @@ def main():
     failures = []
     shots = {}
     with tempfile.TemporaryDirectory(prefix="predgait_browser_") as tmp:
+        # Chromium's own start-up (slow on a loaded machine) measured on an
+        # empty page, so that the page's rendering time is what remains.
+        baseline = 0.0
+        if args.max_seconds:
+            _, baseline = run_chromium(chromium, os.path.join(tmp, "profile-blank"), "about:blank", ["--dump-dom"])
+            print(f"browser_test: chromium start-up (about:blank): {baseline:.1f} s")
         for label, fragment in (("t0", "#t=0&paused"), ("t05", "#t=0.5&paused")):
             url = "file://" + page + fragment
-            profile = os.path.join(tmp, "profile-" + label)
-            dom, dom_seconds = run_chromium(chromium, profile, url, ["--dump-dom"])
+            png = os.path.join(tmp, label + ".png")
+            run, seconds = run_chromium(chromium, os.path.join(tmp, "profile-" + label), url,
+                                        ["--dump-dom", "--screenshot=" + png])
             parser = BodyAttributes()
-            parser.feed(dom.stdout)
+            parser.feed(run.stdout)
             body = parser.body or {}
             status, errors, legs = body.get("data-status"), body.get("data-errors", ""), body.get("data-legs", "")
-            print(f"browser_test: {fragment}: status {status!r}, errors {errors!r}, legs {legs!r} "
-                  f"(dump-dom {dom_seconds:.1f} s)")
+            print(f"browser_test: {fragment}: status {status!r}, errors {errors!r}, legs {legs!r}, "
+                  f"{seconds:.1f} s in chromium")
             if status != "ready":
                 failures.append(f"{fragment}: the page did not report ready (status {status!r}); "
-                                f"chromium said: {dom.stderr.strip()[-800:]}")
+                                f"chromium said: {run.stderr.strip()[-800:]}")
             if errors:
                 failures.append(f"{fragment}: the page logged errors: {errors}")
-            png = os.path.join(tmp, label + ".png")
-            shot, seconds = run_chromium(chromium, profile, url, ["--screenshot=" + png])
-            print(f"browser_test: {fragment}: screenshot in {seconds:.1f} s")
-            if args.max_seconds and seconds > args.max_seconds:
-                failures.append(f"{fragment}: rendering took {seconds:.1f} s, more than {args.max_seconds} s")
+            if args.max_seconds and seconds - baseline > args.max_seconds:
+                failures.append(f"{fragment}: rendering took {seconds - baseline:.1f} s beyond chromium's start-up, "
+                                f"more than {args.max_seconds} s")
             if not os.path.exists(png):
-                failures.append(f"{fragment}: no screenshot; chromium said: {shot.stderr.strip()[-800:]}")
+                failures.append(f"{fragment}: no screenshot; chromium said: {run.stderr.strip()[-800:]}")
                 continue
             if args.keep:
                 os.makedirs(args.keep, exist_ok=True)

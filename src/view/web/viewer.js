@@ -32,18 +32,22 @@ let stride = 0;
 if (D.links.length > 0) stride = (D.links[0].pose[7 * (F - 1)] - D.links[0].pose[0]) * L;
 else if (D.com) stride = (D.com[3 * (F - 1)] - D.com[0]) * L;
 
-// Size of the animal, for cameras, arrows and the grid.
-let extent = 0.3;
+// Size of the animal at the first frame (link origins and bone ends), for
+// the cameras, the arrows and the grid.
+let extent = 0.3, middle = 0.15;
 {
   const pts = [];
-  for (const link of D.links) pts.push(posePosition(link.pose, 0));
-  if (D.com) pts.push(vec(D.com, 0));
-  if (pts.length > 1) {
-    const box = new THREE.Box3().setFromPoints(pts);
-    extent = Math.max(0.05, box.getSize(new THREE.Vector3()).length());
-  } else if (pts.length === 1) {
-    extent = Math.max(0.1, 2 * (pts[0].y - D.ground_height));
+  for (const link of D.links) {
+    const p = posePosition(link.pose, 0), q = poseQuaternion(link.pose, 0);
+    pts.push(p);
+    for (let i = 0; i < link.segments.length; ++i) pts.push(vec(link.segments[i], 0).applyQuaternion(q).add(p));
   }
+  if (D.com) pts.push(vec(D.com, 0));
+  const box = new THREE.Box3().setFromPoints(pts);
+  box.expandByPoint(new THREE.Vector3(box.min.x, D.ground_height, box.min.z));
+  const size = box.getSize(new THREE.Vector3());
+  extent = Math.max(0.05, size.x, size.y, size.z);
+  middle = 0.5 * (box.min.y + box.max.y);
 }
 let weight = D.body_weight;
 if (!weight) {  // no model: scale arrows by the largest force
@@ -69,7 +73,13 @@ const grid = new THREE.GridHelper(gridSpacing * 40, 40, 0x999990, 0xccccc4);
 grid.position.y = D.ground_height;
 scene.add(grid);
 
-const boneMaterial = new THREE.MeshStandardMaterial({ color: 0xe8dcc4, roughness: 0.7 });
+// Bones of the right side warm, of the left side cool, so the legs are told apart from any side.
+const boneMaterials = {
+  r: new THREE.MeshStandardMaterial({ color: 0xe8b48a, roughness: 0.7 }),
+  l: new THREE.MeshStandardMaterial({ color: 0x9fb8d8, roughness: 0.7 }),
+  '': new THREE.MeshStandardMaterial({ color: 0xe8dcc4, roughness: 0.7 }),
+};
+function sideOf(name) { const m = /_([rl])$/.exec(name); return m ? m[1] : ''; }
 const jointMaterial = new THREE.MeshStandardMaterial({ color: 0x8a7a60, roughness: 0.6 });
 const pointMaterial = new THREE.MeshStandardMaterial({ color: 0xcc3366 });
 const contactMaterial = new THREE.MeshStandardMaterial({ color: 0x3377aa, transparent: true, opacity: 0.55 });
@@ -85,7 +95,8 @@ const links = D.links.map((link) => {
   }
   for (const s of link.segments) {
     const end = vec(s, 0);
-    const bone = new THREE.Mesh(new THREE.CapsuleGeometry(r, Math.max(end.length() - 2 * r, 1e-4), 6, 12), boneMaterial);
+    const bone = new THREE.Mesh(new THREE.CapsuleGeometry(r, Math.max(end.length() - 2 * r, 1e-4), 6, 12),
+      boneMaterials[sideOf(link.name)]);
     bone.position.copy(end).multiplyScalar(0.5);
     bone.quaternion.setFromUnitVectors(up, end.clone().normalize());
     group.add(bone);
@@ -141,6 +152,8 @@ function applyFragment() {
 }
 
 const camera = new THREE.PerspectiveCamera(35, 1, extent / 100, extent * 100);
+// Far enough for the whole animal and a stride around it.
+const distance = 0.8 * extent / Math.tan(THREE.MathUtils.degToRad(35 / 2));
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.enabled = false;
 let target = new THREE.Vector3();
@@ -153,7 +166,7 @@ function setView(name) {
   if (!(name in views) && name !== 'free') return;
   if (name === 'free' && state.view !== 'free') {
     controls.target.copy(target);
-    if (state.view === 'lateral') camera.position.copy(target).add(new THREE.Vector3(0.8, 0.5, 1.4).multiplyScalar(extent));
+    if (state.view === 'lateral') camera.position.copy(target).add(new THREE.Vector3(0.8, 0.5, 1.4).normalize().multiplyScalar(distance));
   }
   state.view = name;
   controls.enabled = name === 'free';
@@ -209,7 +222,7 @@ function update() {
   }
   // The cameras follow the body forward.
   const next = links.length ? links[0].group.position.clone() : (comBall ? comBall.position.clone() : new THREE.Vector3());
-  next.y = D.ground_height + 0.5 * extent * 0.6;
+  next.y = middle;
   if (state.view === 'free') {
     const delta = next.clone().sub(target);
     camera.position.add(delta);
@@ -218,7 +231,7 @@ function update() {
   } else {
     const v = views[state.view];
     camera.up.set(...v.up);
-    camera.position.copy(next).add(new THREE.Vector3(...v.offset).multiplyScalar(2.2 * extent));
+    camera.position.copy(next).add(new THREE.Vector3(...v.offset).multiplyScalar(distance));
     camera.lookAt(next);
   }
   target = next;
@@ -270,7 +283,7 @@ function legBox() {
   const box = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
   const rect = renderer.domElement.getBoundingClientRect();
   for (const { data, group } of links) {
-    if (!/_[rl]$/.test(data.name)) continue;
+    if (!sideOf(data.name)) continue;
     const pts = [new THREE.Vector3()].concat(data.segments.map((s) => vec(s, 0)));
     for (const p of pts) {
       const s = group.localToWorld(p.clone()).project(camera);
@@ -317,10 +330,19 @@ window.addEventListener('resize', resize);
 setView('lateral');
 applyFragment();
 resize();
-let last = null, frames = 0;
+// Paused and unchanged, nothing is drawn again (an idle page costs nothing).
+let last = null, frames = 0, dirty = true;
+for (const type of ['click', 'input', 'change', 'pointermove', 'wheel', 'resize', 'hashchange'])
+  window.addEventListener(type, () => { dirty = true; }, true);
+controls.addEventListener('change', () => { dirty = true; });
 function tick(now) {
   if (last !== null && state.playing) state.time += (now - last) / 1000 * state.speed;
   last = now;
+  if (!state.playing && !dirty && frames >= 2) {
+    requestAnimationFrame(tick);
+    return;
+  }
+  dirty = false;
   const fr = update();
   renderer.render(scene, camera);
   drawPlot(fr.phase);
