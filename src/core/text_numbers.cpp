@@ -36,6 +36,21 @@ bool endsWith(std::string_view s, std::string_view suffix) {
 
 std::string inQuotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
+std::string markupEscaped(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 NumberStatus parseNumber(std::string_view token, double& out) {
   // from_chars rejects a leading '+', which files use (mirror_sign="+1").
   if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);

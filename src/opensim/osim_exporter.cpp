@@ -22,23 +22,17 @@ namespace {
 
 using text::formatNumber;
 
+std::string escaped(const std::string& s) { return text::markupEscaped(s); }
+
+// XML comments may not hold "--".
+std::string commentText(std::string s) {
+  for (size_t at = s.find("--"); at != std::string::npos; at = s.find("--", at)) s.replace(at, 2, "-_");
+  return escaped(s);
+}
+
 // OpenSim's ConditionalPathPoint test widens its range by this much on
 // each side (the importer narrows it back): docs/opensim-import.md.
 constexpr double kConditionTolerance = 1e-5;
-
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string numbers(const Eigen::Vector3d& v) {
   return formatNumber(v.x()) + " " + formatNumber(v.y()) + " " + formatNumber(v.z());
@@ -71,7 +65,7 @@ public:
   std::string run() {
     checkMirrors();
     out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
-         << "<!-- Written by predgait (predgait convert) from " << escaped(spec_.file)
+         << "<!-- Written by predgait (predgait convert) from " << commentText(spec_.file)
          << "; docs/opensim-import.md, \"Export\". -->\n"
          << "<OpenSimDocument Version=\"40000\">\n"
          << "  <Model name=\"" << escaped(spec_.name) << "\">\n"

@@ -13,6 +13,7 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/core/text_numbers.hpp"
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/io/time_series.hpp"
 #include "predgait/model/model.hpp"
@@ -307,20 +308,6 @@ std::string fillTemplate(std::string_view page, const std::vector<std::pair<std:
   return out;
 }
 
-std::string htmlEscaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 const char* resultsModelFileName() { return "model.urdf"; }
@@ -334,7 +321,7 @@ ViewPage buildViewPage(const std::string& folder, const ViewOptions& options) {
   for (size_t at = data.find("</"); at != std::string::npos; at = data.find("</", at + 3)) data.replace(at, 2, "<\\/");
   ViewPage page;
   page.html = fillTemplate(viewerPageTemplate(),
-                           {{"@PREDGAIT_TITLE@", htmlEscaped("predgait: " + scene.data.value("model", std::string("no model")))},
+                           {{"@PREDGAIT_TITLE@", text::markupEscaped("predgait: " + scene.data.value("model", std::string("no model")))},
                             {"@PREDGAIT_DATA@", data},
                             {"@PREDGAIT_SCRIPT@", std::string(viewerScript())}});
   page.warnings = std::move(scene.warnings);

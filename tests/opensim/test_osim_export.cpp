@@ -18,6 +18,7 @@
 #include "predgait/opensim/osim_exporter.hpp"
 #include "predgait/opensim/osim_importer.hpp"
 #include "predgait_support/reference_data.hpp"
+#include "model_spec_compare.hpp"
 
 namespace predgait {
 namespace {
@@ -109,43 +110,8 @@ TEST(OsimExport, TinamouRoundTripsThroughTheImporter) {
       EXPECT_EQ(x.limitTorque->upperRate, y.limitTorque->upperRate) << x.name;
     }
   }
-  // Muscles, contacts, motors: every parameter.
-  ASSERT_EQ(spec.muscles.size(), back.muscles.size());
-  for (size_t m = 0; m < spec.muscles.size(); ++m) {
-    const MuscleSpec &x = spec.muscles[m], &y = back.muscles[m];
-    EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.path.size(), y.path.size()) << x.name;
-    EXPECT_EQ(x.maxIsometricForce, y.maxIsometricForce) << x.name;
-    EXPECT_EQ(x.optimalFiberLength, y.optimalFiberLength) << x.name;
-    EXPECT_EQ(x.tendonSlackLength, y.tendonSlackLength) << x.name;
-    EXPECT_EQ(x.pennationAngleAtOptimal, y.pennationAngleAtOptimal) << x.name;
-    EXPECT_EQ(x.maxContractionVelocity, y.maxContractionVelocity) << x.name;
-    EXPECT_EQ(x.activationTimeConstant, y.activationTimeConstant) << x.name;
-    EXPECT_EQ(x.deactivationTimeConstant, y.deactivationTimeConstant) << x.name;
-    EXPECT_NEAR(x.tendonStiffness, y.tendonStiffness, 1e-9 * x.tendonStiffness) << x.name;
-    EXPECT_EQ(x.fiberDamping, y.fiberDamping) << x.name;
-    EXPECT_EQ(x.rigidTendon, y.rigidTendon) << x.name;
-  }
-  ASSERT_EQ(spec.contacts.size(), back.contacts.size());
-  for (size_t c = 0; c < spec.contacts.size(); ++c) {
-    const ContactSpec &x = spec.contacts[c], &y = back.contacts[c];
-    EXPECT_EQ(x.name, y.name);
-    EXPECT_EQ(x.link, y.link);
-    EXPECT_EQ(x.center, y.center);
-    EXPECT_EQ(x.radius, y.radius);
-    EXPECT_EQ(x.stiffness, y.stiffness);
-    EXPECT_EQ(x.dissipation, y.dissipation);
-    EXPECT_EQ(x.staticFriction, y.staticFriction);
-    EXPECT_EQ(x.dynamicFriction, y.dynamicFriction);
-    EXPECT_EQ(x.viscousFriction, y.viscousFriction);
-    EXPECT_EQ(x.transitionVelocity, y.transitionVelocity);
-  }
-  EXPECT_EQ(spec.groundPlane.height, back.groundPlane.height);
-  ASSERT_EQ(spec.motors.size(), back.motors.size());
-  for (size_t i = 0; i < spec.motors.size(); ++i) {
-    EXPECT_EQ(spec.motors[i].coordinate, back.motors[i].coordinate);
-    EXPECT_EQ(spec.motors[i].optimalTorque, back.motors[i].optimalTorque);
-  }
+  // Every element of the file, field by field (k_T through its strain, by bisection both ways).
+  testing::expectSameModel(spec, back, 1e-9);
   expectSamePaths(a, b, 40, 1e-9);
 }
 

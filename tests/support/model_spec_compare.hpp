@@ -11,7 +11,9 @@
 
 namespace predgait::testing {
 
-inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
+/// `tendonStiffnessTolerance` (relative): 0 for files that write k_T
+/// itself; an .osim carries it as a strain, solved for by bisection.
+inline void expectSameModel(const ModelSpec& a, const ModelSpec& b, double tendonStiffnessTolerance = 0.0) {
   constexpr double kRound = 1e-14;
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.groundLink, b.groundLink);
@@ -76,7 +78,7 @@ inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
     EXPECT_EQ(x.maxContractionVelocity, y.maxContractionVelocity) << x.name;
     EXPECT_EQ(x.activationTimeConstant, y.activationTimeConstant) << x.name;
     EXPECT_EQ(x.deactivationTimeConstant, y.deactivationTimeConstant) << x.name;
-    EXPECT_EQ(x.tendonStiffness, y.tendonStiffness) << x.name;
+    EXPECT_NEAR(x.tendonStiffness, y.tendonStiffness, tendonStiffnessTolerance * x.tendonStiffness) << x.name;
     EXPECT_EQ(x.fiberDamping, y.fiberDamping) << x.name;
     EXPECT_EQ(x.rigidTendon, y.rigidTendon) << x.name;
     EXPECT_EQ(x.restLength, y.restLength) << x.name;

@@ -15,6 +15,9 @@ bool startsWith(std::string_view s, std::string_view prefix);
 bool endsWith(std::string_view s, std::string_view suffix);
 /// "\"s\"", for messages.
 std::string inQuotes(std::string_view s);
+/// s with &, <, > and " replaced by their entities, for XML and HTML text
+/// and attribute values.
+std::string markupEscaped(std::string_view s);
 
 enum class NumberStatus { Ok, NotANumber, NotFinite };
 

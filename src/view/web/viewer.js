@@ -330,19 +330,13 @@ window.addEventListener('resize', resize);
 setView('lateral');
 applyFragment();
 resize();
-// Paused and unchanged, nothing is drawn again (an idle page costs nothing).
-let last = null, frames = 0, dirty = true;
-for (const type of ['click', 'input', 'change', 'pointermove', 'wheel', 'resize', 'hashchange'])
-  window.addEventListener(type, () => { dirty = true; }, true);
-controls.addEventListener('change', () => { dirty = true; });
+// Every animation frame is drawn, paused or not: a headless browser's
+// screenshot under virtual time waits for frames, and was seen to hang when
+// a paused page drew none.
+let last = null, frames = 0;
 function tick(now) {
   if (last !== null && state.playing) state.time += (now - last) / 1000 * state.speed;
   last = now;
-  if (!state.playing && !dirty && frames >= 2) {
-    requestAnimationFrame(tick);
-    return;
-  }
-  dirty = false;
   const fr = update();
   renderer.render(scene, camera);
   drawPlot(fr.phase);
