@@ -86,29 +86,16 @@ TEST(OsimExport, TinamouRoundTripsThroughTheImporter) {
     EXPECT_LT((x.inertia - y.inertia).norm(), 1e-15) << x.name;
   }
   EXPECT_NEAR(a.totalMass(), b.totalMass(), 1e-14);
-  // Coordinates: kinds, ranges, defaults, damping, limit torques, mirror map.
+  // The mirror map the model derives (the spec comparison below covers the
+  // coordinates' kinds, ranges, defaults, damping and limit torques).
   ASSERT_EQ(a.numCoordinates(), b.numCoordinates());
   for (const Coordinate& x : a.coordinates()) {
     const int j = b.findCoordinate(x.name);
     ASSERT_GE(j, 0) << x.name;
     const Coordinate& y = b.coordinate(j);
-    EXPECT_EQ(x.kind, y.kind) << x.name;
-    EXPECT_EQ(x.lower, y.lower) << x.name;
-    EXPECT_EQ(x.upper, y.upper) << x.name;
-    EXPECT_EQ(x.defaultValue, y.defaultValue) << x.name;
-    EXPECT_EQ(x.damping, y.damping) << x.name;
     EXPECT_EQ(x.floatingBase, y.floatingBase) << x.name;
     EXPECT_EQ(a.coordinate(x.mirror).name, b.coordinate(y.mirror).name) << x.name;
     EXPECT_EQ(x.mirrorSign, y.mirrorSign) << x.name;
-    ASSERT_EQ(x.limitTorque.has_value(), y.limitTorque.has_value()) << x.name;
-    if (x.limitTorque) {
-      EXPECT_EQ(x.limitTorque->lowerAngle, y.limitTorque->lowerAngle) << x.name;
-      EXPECT_EQ(x.limitTorque->upperAngle, y.limitTorque->upperAngle) << x.name;
-      EXPECT_EQ(x.limitTorque->lowerGain, y.limitTorque->lowerGain) << x.name;
-      EXPECT_EQ(x.limitTorque->lowerRate, y.limitTorque->lowerRate) << x.name;
-      EXPECT_EQ(x.limitTorque->upperGain, y.limitTorque->upperGain) << x.name;
-      EXPECT_EQ(x.limitTorque->upperRate, y.limitTorque->upperRate) << x.name;
-    }
   }
   // Every element of the file, field by field (k_T through its strain, by bisection both ways).
   testing::expectSameModel(spec, back, 1e-9);
