@@ -14,6 +14,7 @@ int runFitMuscles(const Args& args);
 int runSolve(const Args& args);
 int runCheckDerivatives(const Args& args);
 int runConvert(const Args& args);
+int runStudyCommand(const Args& args);
 
 /// True if `flag` is among the arguments (and removes it).
 bool takeFlag(Args& args, const std::string& flag);

@@ -75,6 +75,9 @@ const char* kUsage =
     "                        the named components (docs/opensim-import.md)\n"
     "  solve PROBLEM_FILE --out DIR   (--print-problem: the goals and constraints, without solving)\n"
     "                        predict a gait (docs/problem-file.md); writes summary.json, .sto/.mot, CSV, SVG\n"
+    "  study STUDY_FILE --out DIR [--jobs N]   (--slurm: an sbatch array; --status/--collect DIR)\n"
+    "                        many solves from one study file: runs, grid, ladder, bisection\n"
+    "                        (docs/studies.md); resumable; writes results.csv, results.json, plot.svg\n"
     "  check-derivatives PROBLEM_FILE [--tolerance X]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"
     "  --version             print the version\n"
@@ -100,7 +103,8 @@ int main(int argc, char** argv) {
   }
   const std::map<std::string, int (*)(const Args&)> verbs = {
       {"info", &runInfo}, {"fit-muscles", &runFitMuscles},
-      {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert}};
+      {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert},
+      {"study", &runStudyCommand}};
   const auto found = verbs.find(verb);
   if (found == verbs.end()) {
     std::cerr << "predgait: unknown command '" << verb << "'\n" << kUsage;

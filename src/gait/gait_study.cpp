@@ -19,6 +19,7 @@
 #include "predgait/gait/goals/goal_catalog.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
+#include "strict_json.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -30,7 +31,9 @@ namespace {
 // Reading one problem file, with errors that name the file and the key.
 class StudyReader {
 public:
-  StudyReader(std::string file, const std::string& text) : file_(std::move(file)) {
+  // `file` names the input in errors; relative paths are relative to `folder`.
+  StudyReader(std::string file, const std::string& text, std::string folder)
+      : file_(std::move(file)), folder_(std::move(folder)) {
     // Where the parser is, as a key path ("mesh.intervals", "ipopt.tol",
     // "midline_goals[1].weight"), kept by the parser callback so that errors
     // the parser raises without a position (a number overflowing a double)
@@ -186,7 +189,7 @@ public:
   std::string resolve(const std::string& given, bool shipped, const std::string& key) const {
     const std::string p = expandVariables(given, key);
     if (p.empty() || fs::path(p).is_absolute()) return p;
-    const fs::path local = fs::path(file_).parent_path() / p;
+    const fs::path local = fs::path(folder_) / p;
     std::error_code ec;
     if (fs::exists(local, ec) || !shipped) return local.string();
     return findModelFile(p);
@@ -217,6 +220,7 @@ public:
 
 private:
   std::string file_;
+  std::string folder_;
   json root_;
 };
 
@@ -293,8 +297,32 @@ private:
 
 }  // namespace
 
+nlohmann::json parseStrictJson(const std::string& file, const std::string& text) {
+  return StudyReader(file, text, "").root();
+}
+
+std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder) {
+  const StudyReader r(source, text, folder);
+  json j = r.root();
+  // Only what resolves against the folder changes: a shipped model's name
+  // and a ${VARIABLE} path mean the same wherever the problem is written.
+  for (const char* key : {"model", "initial_guess"}) {
+    if (!j.contains(key) || !j.at(key).is_string()) continue;
+    const std::string given = j.at(key).get<std::string>();
+    if (given.empty() || given == "cold" || given.find("${") != std::string::npos || fs::path(given).is_absolute()) continue;
+    const fs::path local = fs::absolute(fs::path(folder) / given).lexically_normal();
+    std::error_code ec;
+    if (fs::exists(local, ec) || std::string(key) == "initial_guess") j[key] = local.string();
+  }
+  return j.dump(2) + "\n";
+}
+
 GaitStudy readGaitStudyFile(const std::string& path) {
-  const StudyReader r(path, readInputFile(path, "problem file"));
+  return readGaitStudyText(readInputFile(path, "problem file"), path, fs::path(path).parent_path().string());
+}
+
+GaitStudy readGaitStudyText(const std::string& text, const std::string& source, const std::string& folder) {
+  const StudyReader r(source, text, folder);
   const json& j = r.root();
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",

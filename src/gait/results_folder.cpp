@@ -5,7 +5,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/core/file_lock.hpp"
 
 namespace fs = std::filesystem;
 
@@ -79,13 +79,6 @@ bool swapPaths(const fs::path& a, const fs::path& b) {
   return false;
 }
 
-std::string readPid(int fd) {
-  char buf[32] = {};
-  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
-  std::string pid = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "";
-  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-  return pid.empty() ? "unknown" : pid;
-}
 
 }  // namespace
 
@@ -122,33 +115,15 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw Error("output folder " + destination + ": exists and is not a folder");
 
-  // The lock: an flock on DIR.lock, released by the kernel when the process
-  // ends however it ends, so a killed run never leaves a lock that blocks.
-  // The file holds the PID for the message. After locking, the inode is
-  // compared with the path's: a run that unlinked the file as it finished
-  // may have let us lock a file no longer there, so retry.
+  // The lock: DIR.lock, beside DIR (core/file_lock.hpp).
   lockFile_ = (parent / (name + ".lock")).string();
-  for (int attempt = 0;; ++attempt) {
-    const int fd = ::open(lockFile_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) throw Error("output folder " + destination + ": cannot create the lock file " + lockFile_ + ": " + errnoText());
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-      const std::string pid = readPid(fd);
-      ::close(fd);
-      throw Error("output folder " + destination + " is being written by another predgait run (PID " + pid +
-                  ", lock " + lockFile_ + "); wait for it to finish or choose another folder");
-    }
-    struct stat byFd {}, byPath {};
-    if (::fstat(fd, &byFd) == 0 && ::stat(lockFile_.c_str(), &byPath) == 0 && byFd.st_ino == byPath.st_ino &&
-        byFd.st_dev == byPath.st_dev) {
-      lockFd_ = fd;
-      break;
-    }
-    ::close(fd);
-    if (attempt > 10) throw Error("output folder " + destination + ": cannot take the lock " + lockFile_);
-  }
-  const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(lockFd_, 0) != 0 || ::pwrite(lockFd_, pid.data(), pid.size(), 0) < 0) {
-    // The PID is only for messages; the lock holds without it.
+  try {
+    lock_ = std::make_unique<FileLock>(lockFile_);
+  } catch (const FileLock::Busy& busy) {
+    throw Error("output folder " + destination + " is being written by another predgait run (PID " + busy.pid() +
+                ", lock " + lockFile_ + "); wait for it to finish or choose another folder");
+  } catch (const Error& e) {
+    throw Error("output folder " + destination + ": " + e.what());
   }
 
   try {
@@ -168,9 +143,7 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
     staging_ = tmpl;
     ::chmod(staging_.c_str(), 0755);  // mkdtemp makes it 0700; results are meant to be shared
   } catch (...) {
-    ::unlink(lockFile_.c_str());
-    ::close(lockFd_);
-    lockFd_ = -1;
+    lock_.reset();
     throw;
   }
 }
@@ -178,10 +151,6 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
 ResultsFolder::~ResultsFolder() {
   std::error_code ec;
   if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
-  if (lockFd_ >= 0) {
-    ::unlink(lockFile_.c_str());
-    ::close(lockFd_);
-  }
 }
 
 std::string ResultsFolder::commit(bool converged) {

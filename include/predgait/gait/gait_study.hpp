@@ -44,6 +44,13 @@ struct GaitStudy {
 /// file's folder (shipped model names are found too). Throws InputError
 /// naming the file and the key on bad content, before any solving.
 GaitStudy readGaitStudyFile(const std::string& path);
+/// The same for a problem's text: errors name `source`, relative paths are
+/// relative to `folder` (a study's runs, composed in memory: study_file.hpp).
+GaitStudy readGaitStudyText(const std::string& text, const std::string& source, const std::string& folder);
+/// The problem's text with its relative paths (model, initial_guess) made
+/// absolute against `folder`, so it means the same written anywhere. Errors
+/// (broken JSON, duplicate keys) name `source`.
+std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder);
 
 /// A study's model, geometry, problem and transcription, built and checked.
 class GaitStudySetup {

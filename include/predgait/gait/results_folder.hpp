@@ -8,7 +8,10 @@
 // afterwards). Whatever fails or is killed before that swap, DIR keeps its
 // previous contents whole. Leftover DIR.tmp-* folders of killed runs are
 // removed by the next run that takes the lock.
+#include <memory>
 #include <string>
+
+#include "predgait/core/file_lock.hpp"
 
 namespace predgait::gait {
 
@@ -48,7 +51,7 @@ private:
   std::string destination_;
   ResultsFolderOptions options_;
   std::string lockFile_;
-  int lockFd_ = -1;
+  std::unique_ptr<FileLock> lock_;
   std::string staging_;
   bool committed_ = false;
 };
