@@ -72,3 +72,8 @@ endif()
 if(TARGET test_cli AND TARGET planar_walker_drop AND TARGET tinamou_max_speed)
   add_dependencies(test_cli planar_walker_drop tinamou_max_speed)
 endif()
+
+# The study tests run the predgait program (the runner and its workers).
+if(TARGET test_study AND TARGET predgait_cli)
+  add_dependencies(test_study predgait_cli)
+endif()

@@ -128,7 +128,10 @@ std::string writeStudyResults(const Study& study, const std::string& dir,
   csv << "name";
   for (const std::string& k : study.sweptKeys) csv << "," << csvCell(k);
   csv << ",status,converged,iterations,solve_time_s,objective";
-  for (const std::string& m : metrics) csv << "," << csvCell(m);
+  // A metric named like a swept key (summary.json's achieved "speed"
+  // beside the swept target "speed") is told apart.
+  const std::set<std::string> sweptSet(study.sweptKeys.begin(), study.sweptKeys.end());
+  for (const std::string& m : metrics) csv << "," << csvCell(sweptSet.count(m) ? "summary." + m : m);
   csv << "\n";
   json rows = json::array();
   for (const auto& h : chains)

@@ -106,7 +106,9 @@ std::string describe(const StudyOutcome& o) {
     case StudyOutcome::State::Interrupted: line << "interrupted"; break;
     case StudyOutcome::State::Failed: return "FAILED: " + o.status;
   }
-  line << ", " << o.iterations << " iterations, " << clock(o.solveSeconds) << " solving";
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f s", o.solveSeconds);
+  line << ", " << o.iterations << " iterations, " << seconds;
   return line.str();
 }
 
