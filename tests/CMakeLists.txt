@@ -77,3 +77,10 @@ endif()
 if(TARGET test_study AND TARGET predgait_cli)
   add_dependencies(test_study predgait_cli)
 endif()
+
+# A study through a real one-node Slurm on this machine (installs slurm-wlm
+# and munge if missing; needs root): `ctest -L slurm`, not in `-LE slow`.
+if(TARGET predgait_cli)
+  add_test(NAME slurm.study_through_sbatch COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm ${PROJECT_BINARY_DIR})
+  set_tests_properties(slurm.study_through_sbatch PROPERTIES LABELS "slurm_slow" TIMEOUT 900)
+endif()
