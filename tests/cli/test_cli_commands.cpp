@@ -17,12 +17,7 @@ using predgait::testing::CliProcess;
 using predgait::testing::slurp;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("predgait_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return predgait::testing::freshScratchFolder("cli_" + name); }
 }  // namespace
 
 TEST(Cli, ConvertRefusesToOverwriteItsInput) {
@@ -59,15 +54,10 @@ TEST(Cli, EveryCommandTakesHelp) {
 TEST(Cli, SigtermedSolveWritesItsLastIterate) {
   const fs::path d = scratch("sigterm");
   const fs::path problem = d / "p.json";
-  // A tolerance it cannot meet soon: hundreds of iterations to interrupt.
-  std::ofstream(problem) << "{\"model\": \"planar_walker/planar_walker.urdf\", \"speed\": 1.2,"
-                            " \"mesh\": {\"intervals\": 4}, \"threads\": 1, \"progress_interval\": 1,"
-                            " \"ipopt\": {\"tol\": 1e-14, \"acceptable_iter\": 0}}\n";
+  std::ofstream(problem) << predgait::testing::interruptibleProblemJson() << "\n";
   CliProcess p({"solve", problem.string(), "--out", (d / "out").string()}, d / "log");
   // Wait until the third iteration is reported, then send SIGTERM.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (p.err().find("ipopt     3 ") == std::string::npos && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  predgait::testing::waitForText(d / "log.err", "ipopt     3 ");
   ::kill(p.pid(), SIGTERM);
   EXPECT_EQ(p.wait(), 1) << p.err();
   const std::string summary = slurp(d / "out" / "summary.json");

@@ -25,12 +25,7 @@ using predgait::testing::slurp;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("predgait_study_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return predgait::testing::freshScratchFolder("study_" + name); }
 
 // The planar walker on 4 intervals with an iteration cap: a run of about a
 // second that finishes (converged or not) — what the runner tests need.
@@ -258,18 +253,11 @@ TEST(Study, KilledStudyResumesOnlyUnfinishedRuns) {
 // written with it marked interrupted, exit 130; the next run redoes it.
 TEST(Study, InterruptedStudyStopsCleanlyAndRedoesTheInterruptedRun) {
   const fs::path d = scratch("interrupt");
-  // A tolerance it cannot meet: a run long enough to interrupt.
   const fs::path f = d / "study.json";
-  std::ofstream(f) << "{\"problem\": {\"model\": \"planar_walker/planar_walker.urdf\", \"speed\": 1.2, "
-                      "\"mesh\": {\"intervals\": 4}, \"progress_interval\": 1, "
-                      "\"ipopt\": {\"tol\": 1e-14, \"acceptable_iter\": 0, \"max_iter\": 3000}}, "
-                      "\"runs\": [{\"name\": \"long\"}]}\n";
+  std::ofstream(f) << "{\"problem\": " << predgait::testing::interruptibleProblemJson() << ", \"runs\": [{\"name\": \"long\"}]}\n";
   const fs::path out = d / "out";
   CliProcess p({"study", f.string(), "--out", out.string(), "--jobs", "1"}, d / "first");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (slurp(out / "logs" / "long.log").find("ipopt     3 ") == std::string::npos &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  predgait::testing::waitForText(out / "logs" / "long.log", "ipopt     3 ");
   ::kill(p.pid(), SIGINT);
   EXPECT_EQ(p.wait(), 130) << p.err();
   EXPECT_NE(p.err().find("long: interrupted"), std::string::npos) << p.err();

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -34,6 +35,33 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// A fresh, empty scratch folder of this test process, /tmp/predgait_NAME_PID.
+inline std::filesystem::path freshScratchFolder(const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("predgait_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// A planar-walker problem on 4 intervals with a tolerance it cannot meet
+/// soon: hundreds of iterations, one progress line each, to interrupt.
+inline std::string interruptibleProblemJson() {
+  return "{\"model\": \"planar_walker/planar_walker.urdf\", \"speed\": 1.2,"
+         " \"mesh\": {\"intervals\": 4}, \"threads\": 1, \"progress_interval\": 1,"
+         " \"ipopt\": {\"tol\": 1e-14, \"acceptable_iter\": 0}}";
+}
+
+/// Polls until `text` appears in the file (a log) or `seconds` pass.
+inline bool waitForText(const std::filesystem::path& file, const std::string& text, int seconds = 60) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  while (slurp(file).find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
 }
 
 /// A started predgait process; its stdout and stderr go to files.
