@@ -152,7 +152,11 @@ std::string writeStudyResults(const Study& study, const std::string& dir,
       for (const std::string& k : metrics) {
         const auto it = o.metrics.find(k);
         csv << "," << (it == o.metrics.end() ? "" : numberCell(it->second));
-        if (it != o.metrics.end()) m[k] = it->second;
+        // Counts (iterations, variables) stay whole numbers in JSON.
+        if (it != o.metrics.end())
+          m[k] = std::floor(it->second) == it->second && std::abs(it->second) < 1e15
+                     ? json(static_cast<long long>(it->second))
+                     : json(it->second);
       }
       csv << "\n";
       rows.push_back({{"name", s.run.name},

@@ -229,14 +229,18 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
     int total = 0, finished = 0;
     for (int c = 0; c < static_cast<int>(chains.size()); ++c) {
       if (!inScope(c)) continue;
-      const int n = static_cast<int>(chains[static_cast<size_t>(c)].size());
+      const size_t ci = static_cast<size_t>(c);
+      const int n = static_cast<int>(chains[ci].size());
       finished += n;
-      total += done[static_cast<size_t>(c)] ? n : std::max(n + 1, study.maxRuns(c));
+      const bool over = done[ci] || (!busy[ci] && !chainState(study, c, chains[ci]).next);
+      total += over ? n : std::max(n + 1, study.maxRuns(c));
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int width = 30, filled = total > 0 ? width * finished / total : 0;
     log << "\r\x1b[K[" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
-        << "] " << finished << "/" << total << (total > finished ? " at most" : "") << ", " << running.size()
+        << "] " << finished << "/" << total
+        << (total > finished && (study.kind == StudyKind::Ladder || study.kind == StudyKind::Bisection) ? " at most" : "")
+        << ", " << running.size()
         << " running, " << clock(elapsed) << " elapsed";
     if (solved > 0 && total > finished)
       log << ", ETA " << clock(solvedSeconds / solved * (total - finished) / options.jobs);
