@@ -169,7 +169,13 @@ void prepareStudyFolder(const Study& study, const std::string& dir) {
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw Error("study folder " + dir + ": exists and is not a folder");
     if (fs::is_regular_file(file, ec)) {
-      if (readFile(file) != study.canonical)
+      // The same study, whatever its comment says.
+      const auto uncommented = [](const std::string& text) {
+        json j = json::parse(text);
+        j.erase("comment");
+        return j;
+      };
+      if (uncommented(readFile(file)) != uncommented(study.canonical))
         throw Error("study folder " + dir + " holds another study (its study.json differs from " + study.file +
                     "); choose another --out, or remove the folder to start afresh");
     } else {

@@ -268,3 +268,35 @@ TEST(Study, InterruptedStudyStopsCleanlyAndRedoesTheInterruptedRun) {
   EXPECT_TRUE(replayStudy(s, out.string()).at(0).empty());
   fs::remove_all(d);
 }
+
+// --slurm --dry-run: the array script has one task per chain (a ladder one,
+// a bisection one per value), the options given, and nothing is submitted;
+// --status of the prepared folder says nothing has finished (exit 1).
+TEST(Study, SlurmDryRunWritesOneArrayTaskPerChain) {
+  const fs::path d = scratch("slurm");
+  const fs::path f = writeStudy(d, "\"bisection\": {\"over\": {\"key\": \"simple_muscle.passive_stiffness\", "
+                                   "\"values\": [0, 2, 4]}, \"key\": \"simple_muscle.max_force_body_weights\", "
+                                   "\"lower\": 1, \"upper\": 4, \"resolution\": 0.05}");
+  const fs::path out = d / "out";
+  CliProcess p({"study", f.string(), "--out", out.string(), "--slurm", "--partition", "short", "--time", "30",
+                "--dry-run"},
+               d / "dry");
+  ASSERT_EQ(p.wait(), 0) << p.err();
+  EXPECT_NE(p.out().find("3 array tasks"), std::string::npos) << p.out();
+  const std::string script = slurp(out / "slurm" / "study.sbatch");
+  EXPECT_NE(script.find("#SBATCH --array=0-2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --partition=short\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --time=30\n"), std::string::npos) << script;
+  EXPECT_NE(script.find(" study --chain \"$SLURM_ARRAY_TASK_ID\" '" + fs::absolute(out).lexically_normal().string() + "'"),
+            std::string::npos)
+      << script;
+  EXPECT_FALSE(fs::exists(out / "slurm" / "job_id"));
+  CliProcess status({"study", "--status", out.string()}, d / "status");
+  EXPECT_EQ(status.wait(), 1) << status.err();
+  EXPECT_NE(status.out().find("0 runs finished (0 converged); 0 of 3 chains complete"), std::string::npos)
+      << status.out();
+  // --slurm options without --slurm are a usage error.
+  CliProcess usage({"study", f.string(), "--out", (d / "other").string(), "--partition", "short"}, d / "usage");
+  EXPECT_EQ(usage.wait(), 2);
+  fs::remove_all(d);
+}
