@@ -330,8 +330,10 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
   std::string answer;
   if (!options.onlyChain) answer = writeStudyResults(study, dir, chains);
   log << "predgait study: " << solved << " runs solved now, " << earlier << " earlier"
-      << (failed ? ", " + std::to_string(failed) + " FAILED" : std::string()) << "; "
-      << (options.onlyChain ? "" : "results in " + dir + "/results.csv") << "\n";
+      << (failed ? ", " + std::to_string(failed) + " FAILED" : std::string())
+      << (options.onlyChain ? " (chain " + std::to_string(*options.onlyChain) + "; --collect writes the tables)"
+                            : "; results in " + dir + "/results.csv")
+      << "\n";
   if (!answer.empty()) log << answer << "\n";
   if (gStopSignal) {
     log << "predgait study: stopped by signal " << gStopSignal << "; rerun the same command to continue\n";
