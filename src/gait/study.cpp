@@ -279,7 +279,13 @@ Study readStudyText(const std::string& text, const std::string& source, const st
     settingsOf(source, json::object({{s.bisection.overKey, 0}}), "bisection.over.key");
     if (!over.contains("values") || !over.at("values").is_array() || over.at("values").empty())
       fail(source, "bisection.over.values", "must be a non-empty list");
-    for (const json& v : over.at("values")) s.bisection.overValues.push_back(v.dump());
+    for (const json& v : over.at("values")) {
+      // Each value's runs have their own names, hence folders.
+      for (const std::string& earlier : s.bisection.overValues)
+        if (valueLabel(earlier) == valueLabel(v.dump()))
+          fail(source, "bisection.over.values", v.dump() + " appears twice (or names the same runs as " + earlier + ")");
+      s.bisection.overValues.push_back(v.dump());
+    }
     if (!b.contains("key") || !b.at("key").is_string()) fail(source, "bisection.key", "missing: the key searched");
     s.bisection.key = b.at("key").get<std::string>();
     settingsOf(source, json::object({{s.bisection.key, 0}}), "bisection.key");

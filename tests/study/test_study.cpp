@@ -104,6 +104,10 @@ TEST(Study, BadStudyFilesAreRefusedBeforeAnySolve) {
   expectStudyError("\"bisection\": {\"over\": {\"key\": \"speed\", \"values\": [1, 2]}, \"key\": "
                    "\"simple_muscle.max_force_body_weights\", \"lower\": 3, \"upper\": 2, \"resolution\": 0.1}",
                    "the bracket [lower, upper] is empty");
+  expectStudyError("\"bisection\": {\"over\": {\"key\": \"speed\", \"values\": [1, 1.0]}, \"key\": "
+                   "\"simple_muscle.max_force_body_weights\", \"lower\": 1, \"upper\": 2, \"resolution\": 0.1}",
+                   "appears twice");
+  expectStudyError("\"grid\": {\"speed\": [1, 1.0]}", "two runs are named speed_1");
   expectStudyError("\"runs\": [{\"name\": \"a\"}], \"grid\": {\"speed\": [1]}", "exactly one of");
   expectStudyError("\"runs\": [{\"name\": \"a/b\"}]", "a run name may hold");
   expectStudyError("\"runs\": [{\"name\": \"a\"}, {\"name\": \"a\"}]", "two runs are named a");
