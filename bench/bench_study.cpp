@@ -6,10 +6,7 @@
 // the ratios. On a shared machine the wall ratio depends on what else runs,
 // so the CPU each configuration obtained per second of wall time is printed
 // too, with the load average before and after: a --jobs 2 that got less
-// than two cores' worth of CPU shows it there. And the runner's own share,
-// independent of the machine: the solves in flight on average (the sum of
-// the runs' solve wall times over the study's wall time; N for a runner
-// that keeps N workers busy, less the model loading between solves).
+// than two cores' worth of CPU shows it there.
 //
 //   build/bench/bench_study [--intervals N] [--runs N] [--predgait PATH]
 //
@@ -25,8 +22,6 @@
 #include <iostream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -48,17 +43,8 @@ std::string loadAverage() {
 
 struct Measured {
   int exitCode = -1;
-  double wall = 0.0, cpu = 0.0, solveSeconds = 0.0;
+  double wall = 0.0, cpu = 0.0;
 };
-
-// The sum of the runs' solve times, from the study's results.json.
-double sumOfSolveSeconds(const fs::path& out) {
-  std::ifstream in(out / "results.json");
-  if (!in) return 0.0;
-  double sum = 0.0;
-  for (const auto& run : nlohmann::json::parse(in).at("runs")) sum += run.at("solve_time_s").get<double>();
-  return sum;
-}
 
 Measured runStudy(const std::string& predgait, const fs::path& study, const fs::path& out, int jobs) {
   const double cpu0 = childCpuSeconds();
@@ -78,7 +64,6 @@ Measured runStudy(const std::string& predgait, const fs::path& study, const fs::
   m.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   m.cpu = childCpuSeconds() - cpu0;
   m.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  m.solveSeconds = sumOfSolveSeconds(out);
   return m;
 }
 
@@ -113,10 +98,9 @@ int main(int argc, char** argv) {
   const Measured one = runStudy(predgait, study, dir / "jobs1", 1);
   const Measured two = runStudy(predgait, study, dir / "jobs2", 2);
   std::printf("load average after:  %s\n", loadAverage().c_str());
-  std::printf("%-8s %6s %10s %10s %14s %16s\n", "jobs", "exit", "wall s", "CPU s", "CPU s / wall s", "solves in flight");
-  for (const auto& [jobs, m] : {std::pair<const char*, const Measured&>{"1", one}, {"2", two}})
-    std::printf("%-8s %6d %10.1f %10.1f %14.2f %16.2f\n", jobs, m.exitCode, m.wall, m.cpu, m.cpu / m.wall,
-                m.solveSeconds / m.wall);
+  std::printf("%-8s %6s %10s %10s %14s\n", "jobs", "exit", "wall s", "CPU s", "CPU s / wall s");
+  std::printf("%-8s %6d %10.1f %10.1f %14.2f\n", "1", one.exitCode, one.wall, one.cpu, one.cpu / one.wall);
+  std::printf("%-8s %6d %10.1f %10.1f %14.2f\n", "2", two.exitCode, two.wall, two.cpu, two.cpu / two.wall);
   std::printf("wall time ratio jobs 1 / jobs 2: %.2fx (target >= 1.8x on a quiet 2-core machine)\n", one.wall / two.wall);
   std::printf("CPU obtained per wall second, jobs 2 / jobs 1: %.2fx; CPU used, jobs 2 / jobs 1: %.2f\n",
               (two.cpu / two.wall) / (one.cpu / one.wall), two.cpu / one.cpu);
