@@ -15,6 +15,7 @@ int runSolve(const Args& args);
 int runCheckDerivatives(const Args& args);
 int runConvert(const Args& args);
 int runView(const Args& args);
+int runStudyCommand(const Args& args);
 
 /// True if `flag` is among the arguments (and removes it).
 bool takeFlag(Args& args, const std::string& flag);

@@ -77,6 +77,9 @@ const char* kUsage =
     "                        predict a gait (docs/problem-file.md); writes summary.json, .sto/.mot, CSV, SVG\n"
     "  view OUT_DIR [--html FILE] [--model MODEL]\n"
     "                        write the results folder's animated 3D viewer page (docs/viewer.md)\n"
+    "  study STUDY_FILE --out DIR [--jobs N]   (--slurm: an sbatch array; --status/--collect DIR)\n"
+    "                        many solves from one study file: runs, grid, ladder, bisection\n"
+    "                        (docs/studies.md); resumable; writes results.csv, results.json, plot.svg\n"
     "  check-derivatives PROBLEM_FILE [--tolerance X]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"
     "  --version             print the version\n"
@@ -103,7 +106,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const Args&)> verbs = {
       {"info", &runInfo}, {"fit-muscles", &runFitMuscles},
       {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert},
-      {"view", &runView}};
+      {"view", &runView}, {"study", &runStudyCommand}};
   const auto found = verbs.find(verb);
   if (found == verbs.end()) {
     std::cerr << "predgait: unknown command '" << verb << "'\n" << kUsage;
