@@ -1,6 +1,7 @@
-// predgait info MODEL [--json] [--ignore NAME ...]: what a model holds, to
-// check a model file before solving with it; for a model imported from
-// OpenSim also what was left out of it.
+// predgait info MODEL [--json] [--ignore NAME ...] [--edits VARIANT_FILE]:
+// what a model holds, to check a model file (or a variant of it) before
+// solving with it; for a model imported from OpenSim also what was left out
+// of it.
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -11,12 +12,18 @@
 
 #include "commands.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/gait/model_variant.hpp"
 #include "predgait/model/model.hpp"
+#include "predgait/model/model_edits.hpp"
+#include "predgait/model/model_parser.hpp"
 #include "predgait/opensim/osim_importer.hpp"
 
 namespace predgait::cli {
 
 namespace {
+
+const char* kInfoUsage =
+    "usage: predgait info MODEL [--json] [--ignore NAME ...] [--edits VARIANT_FILE]   (--ignore: .osim models)\n";
 
 const char* kindName(AxisKind k) { return k == AxisKind::Rotation ? "rotation" : "translation"; }
 
@@ -104,6 +111,9 @@ nlohmann::json toJson(const Model& model) {
   for (const IgnoredComponentSpec& c : model.spec().ignoredComponents)
     ignored.push_back({{"type", c.type}, {"name", c.name}, {"reason", c.reason}, {"source", c.source}});
   out["ignored_components"] = ignored;
+  json edits = json::array();
+  for (const AppliedEditSpec& e : model.spec().appliedEdits) edits.push_back(e.description);
+  out["model_edits"] = edits;
   return out;
 }
 
@@ -143,6 +153,10 @@ void printText(const Model& model, std::ostream& os) {
       os << "  " << c.type << " " << c.name << (c.source.empty() ? "" : " (" + c.source + ")") << ": " << c.reason
          << "\n";
   }
+  if (!model.spec().appliedEdits.empty()) {
+    os << model.spec().appliedEdits.size() << " model edits applied:\n";
+    for (const AppliedEditSpec& e : model.spec().appliedEdits) os << "  " << e.description << "\n";
+  }
 }
 
 }  // namespace
@@ -150,23 +164,34 @@ void printText(const Model& model, std::ostream& os) {
 int runInfo(const Args& given) {
   Args args = given;
   if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << "usage: predgait info MODEL [--json] [--ignore NAME ...]   (--ignore: .osim models)\n"
-                 "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving.\n";
+    std::cout << kInfoUsage
+              << "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving;\n"
+                 "  --edits: of the model as a model-variant file's edits leave it (docs/model-edits.md).\n";
     return 0;
   }
   const bool json = takeFlag(args, "--json");
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");
+  const auto editsFile = takeOption(args, "--edits");
   if (args.size() != 1) {
-    std::cerr << "usage: predgait info MODEL [--json] [--ignore NAME ...]   (--ignore: .osim models)\n";
+    std::cerr << kInfoUsage;
     return 2;
   }
   // An OpenSim model may need components left out to load at all.
-  const Model model = options.ignore.empty() ? Model::fromFile(args[0]) : Model(importOsimFile(args[0], options));
-  if (json)
-    std::cout << toJson(model).dump(2) << "\n";
-  else
+  ModelSpec spec = options.ignore.empty() ? readModelFile(args[0]) : importOsimFile(args[0], options);
+  ModelEditResult edited;
+  if (editsFile) edited = applyModelEdits(spec, gait::readModelVariantFile(*editsFile).edits);
+  const Model model(std::move(spec));
+  if (json) {
+    nlohmann::json out = toJson(model);
+    out["edit_coordinate_bounds"] = nlohmann::json::object();
+    for (const auto& [name, band] : edited.coordinateBounds) out["edit_coordinate_bounds"][name] = {band.lower, band.upper};
+    std::cout << out.dump(2) << "\n";
+  } else {
     printText(model, std::cout);
+    for (const auto& [name, band] : edited.coordinateBounds)
+      std::cout << "  problem bounds of " << name << ": [" << band.lower << ", " << band.upper << "]\n";
+  }
   return 0;
 }
 

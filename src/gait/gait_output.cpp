@@ -154,6 +154,11 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
 std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   nlohmann::json j;
   j["model"] = problem.model().name();
+  if (!problem.model().spec().appliedEdits.empty()) {
+    // The edits the model was built with (docs/model-edits.md), so a variant's results say what it was.
+    j["model_edits"] = nlohmann::json::array();
+    for (const AppliedEditSpec& e : problem.model().spec().appliedEdits) j["model_edits"].push_back(e.description);
+  }
   j["muscle_model"] = problem.dynamics().hasTendonStates() ? "hill" : "simple";
   j["status"] = s.solve.status;
   j["converged"] = s.solve.converged;

@@ -17,7 +17,10 @@
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/gait/model_variant.hpp"
+#include "model_edit_reader.hpp"
 #include "predgait/model/model_locator.hpp"
+#include "predgait/model/model_parser.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 
 namespace fs = std::filesystem;
@@ -30,7 +33,7 @@ namespace {
 // Reading one problem file, with errors that name the file and the key.
 class StudyReader {
 public:
-  StudyReader(std::string file, const std::string& text) : file_(std::move(file)) {
+  StudyReader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {
     // Where the parser is, as a key path ("mesh.intervals", "ipopt.tol",
     // "midline_goals[1].weight"), kept by the parser callback so that errors
     // the parser raises without a position (a number overflowing a double)
@@ -193,6 +196,8 @@ public:
   }
 
   const json& root() const { return root_; }
+  const std::string& file() const { return file_; }
+  const std::string& sourceText() const { return text_; }
 
   // ${NAME} in a path: the environment variable NAME (so a shared problem
   // file can name data that lives elsewhere on each machine, e.g.
@@ -217,6 +222,7 @@ public:
 
 private:
   std::string file_;
+  std::string text_;
   json root_;
 };
 
@@ -299,10 +305,20 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
                "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "threads",
-               "progress_interval", "ipopt", "geometry", "comment"});
+               "progress_interval", "ipopt", "geometry", "model_variant", "model_edits", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
   s.modelFile = r.resolve(r.text(j, "model", "model", ""), true, "model");
+  // The variant's edits first, then the file's own (docs/model-edits.md).
+  if (j.contains("model_variant")) {
+    const ModelVariant v = readModelVariantFile(r.resolve(r.text(j, "model_variant", "model_variant", ""), false, "model_variant"));
+    s.modelVariant = v.name;
+    s.modelEdits = v.edits;
+  }
+  if (j.contains("model_edits")) {
+    const std::vector<ModelEdit> own = readModelEditList(j.at("model_edits"), r.file(), r.sourceText(), "model_edits");
+    s.modelEdits.insert(s.modelEdits.end(), own.begin(), own.end());
+  }
   if (!j.contains("speed")) r.fail("speed", "missing: the target average speed, m/s");
   s.problem.targetSpeed = r.number(j, "speed", "speed", 0.0);
   if (!(s.problem.targetSpeed > 0.0)) r.fail("speed", "must be positive");
@@ -417,7 +433,12 @@ GaitStudy readGaitStudyFile(const std::string& path) {
 GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
   if (!(study.problem.targetSpeed > 0.0)) throw Error("gait study: the target speed must be positive");
   if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
-  model_ = std::make_unique<Model>(Model::fromFile(findModelFile(study.modelFile)));
+  ModelSpec spec = readModelFile(findModelFile(study.modelFile));
+  GaitProblemSettings settings = study.problem;
+  // Locked coordinates are bounds of the problem, overriding its own.
+  for (const auto& [name, band] : applyModelEdits(spec, study.modelEdits).coordinateBounds)
+    settings.coordinateBounds[name] = ocp::Bounds(band.lower, band.upper);
+  model_ = std::make_unique<Model>(std::move(spec));
   geometry_ = geometry::loadOrFitMuscleGeometry(*model_, study.geometry);
   if (log) {
     *log << "predgait: model " << model_->name() << " (" << model_->numCoordinates() << " coordinates, "
@@ -425,8 +446,10 @@ GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
          << (geometry_.fromCache ? "from " + geometry_.cacheFile : std::string("fitted")) << "\n";
     for (const std::string& f : geometry_.failedFits())
       *log << "predgait: warning: the polynomial of " << f << " missed the fit thresholds\n";
+    if (!study.modelVariant.empty()) *log << "predgait: model variant " << study.modelVariant << "\n";
+    for (const AppliedEditSpec& e : model_->spec().appliedEdits) *log << "predgait: model edit: " << e.description << "\n";
   }
-  problem_ = std::make_unique<GaitProblem>(*model_, geometry_, study.problem);
+  problem_ = std::make_unique<GaitProblem>(*model_, geometry_, settings);
   ocp::TranscriptionOptions options;
   options.scheme = study.scheme;
   options.intervals = study.meshIntervals;

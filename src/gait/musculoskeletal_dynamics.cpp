@@ -64,7 +64,7 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(const Model& model, const geome
     }
     mu.simple = simpleMtuParameters(ms, mu.polynomial.value(mid), settings.simplePassiveStiffness);
     if (settings.simpleMaxForceBodyWeights > 0.0)
-      mu.simple.maxIsometricForce = settings.simpleMaxForceBodyWeights * bodyWeight;
+      mu.simple.maxIsometricForce = ms.maxForceScale * settings.simpleMaxForceBodyWeights * bodyWeight;
     mu.timeConstants.activation = ms.activationTimeConstant;
     mu.timeConstants.deactivation = ms.deactivationTimeConstant;
     mu.mirror = muscleMirror[m];

@@ -24,13 +24,25 @@ constexpr const char* kCacheMagic = "predgait-mtu-polynomials 2";
 // quality figure is noticed and the file is refitted instead of trusted.
 std::string cacheChecksum(const std::string& key, const std::string& body) { return hashText(key + "\n" + body); }
 
+// The model edits that change the paths, the MTU list or the coordinates
+// (model_edits.hpp), one per line: they change the model without changing
+// its file, so they are part of the key and name a cache of their own.
+std::string geometryEdits(const ModelSpec& spec) {
+  std::string out;
+  for (const AppliedEditSpec& e : spec.appliedEdits)
+    if (e.changesMuscleGeometry) out += e.description + "\n";
+  return out;
+}
+
 std::string cacheKey(const Model& model, const MuscleGeometrySettings& settings) {
   // The model file's text decides the paths and ranges; a model built in
   // memory has no file and is never cached.
   // Components left out of an imported model change it without changing its file.
   std::string ignored;
   for (const IgnoredComponentSpec& c : model.spec().ignoredComponents) ignored += " " + c.type + ":" + c.name;
-  return hashText(readFile(model.spec().file) + "\n" + settings.key() + (ignored.empty() ? "" : "\nignored" + ignored));
+  const std::string edits = geometryEdits(model.spec());
+  return hashText(readFile(model.spec().file) + "\n" + settings.key() + (ignored.empty() ? "" : "\nignored" + ignored) +
+                  (edits.empty() ? "" : "\nedits\n" + edits));
 }
 }  // namespace
 
@@ -136,7 +148,10 @@ std::string muscleGeometryCacheFile(const std::string& modelFile) {
 }
 
 MuscleGeometrySet loadOrFitMuscleGeometry(const Model& model, const MuscleGeometrySettings& settings, bool refit) {
-  const std::string file = muscleGeometryCacheFile(model.spec().file);
+  std::string file = muscleGeometryCacheFile(model.spec().file);
+  if (const std::string edits = geometryEdits(model.spec()); !edits.empty())
+    file = file.substr(0, file.size() - std::string(".mtu-polynomials").size()) + ".edited-" + hashText(edits) +
+           ".mtu-polynomials";
   const std::string key = cacheKey(model, settings);
   std::error_code ec;
   if (!refit && fs::exists(file, ec)) {

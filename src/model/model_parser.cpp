@@ -811,7 +811,8 @@ private:
 
   void parseMuscle(const XMLElement* e) {
     allowAttributes(e, {"name", "f_max", "l_opt", "l_ts", "alpha_opt", "v_max", "tau_act", "tau_deact",
-                        "tendon_stiffness", "fiber_damping", "rigid_tendon", "rest_length", "k_mtu", "mirror"});
+                        "tendon_stiffness", "fiber_damping", "rigid_tendon", "rest_length", "k_mtu", "max_force_scale",
+                        "mirror"});
     allowChildren(e, {"predgait:point", "predgait:path_wrap"});
     MuscleSpec m;
     m.name = requiredName(e, "name");
@@ -834,6 +835,7 @@ private:
     m.rigidTendon = booleanOr(e, "rigid_tendon", false);
     if (e->Attribute("rest_length")) m.restLength = positiveOr(e, "rest_length", 0.0);
     if (e->Attribute("k_mtu")) m.passiveStiffness = nonNegativeOr(e, "k_mtu", 0.0);
+    m.maxForceScale = positiveOr(e, "max_force_scale", 1.0);
     m.mirror = optionalName(e, "mirror");
     int index = 0;
     for (const XMLElement* p : children(e, "predgait:point")) m.path.push_back(pathPoint(p, ++index));

@@ -218,6 +218,7 @@ private:
     if (m.rigidTendon) attr("rigid_tendon", "true");
     if (m.restLength) number("rest_length", *m.restLength);
     if (m.passiveStiffness) number("k_mtu", *m.passiveStiffness);
+    if (m.maxForceScale != 1.0) number("max_force_scale", m.maxForceScale);
     if (m.mirror) attr("mirror", *m.mirror);
     for (const PathPointSpec& p : m.path) {
       out_.OpenElement("predgait:point");

@@ -13,6 +13,7 @@
 #include "predgait/gait/gait_solution.hpp"
 #include "predgait/gait/results_folder.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
+#include "predgait/model/model_edits.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
 
@@ -20,6 +21,10 @@ namespace predgait::gait {
 
 struct GaitStudy {
   std::string modelFile;  ///< a path, or a shipped model's relative path
+  /// Applied in order to the model before it is built (docs/model-edits.md);
+  /// coordinates they lock get those bounds in the problem.
+  std::vector<ModelEdit> modelEdits;
+  std::string modelVariant;  ///< the name of the variant the edits came from, for the log ("" none)
   GaitProblemSettings problem;
   ocp::SchemeKind scheme = ocp::SchemeKind::Radau3;
   int meshIntervals = 50;

@@ -197,6 +197,10 @@ struct MuscleSpec {
   /// overrides the problem's global value.
   std::optional<double> restLength;
   std::optional<double> passiveStiffness;
+  /// Multiplies F_max where the problem gives every MTU the same one (the
+  /// simple model's F_max in body weights); model edits that scale or add
+  /// F_max change it as they change maxIsometricForce.
+  double maxForceScale = 1.0;
   std::optional<std::string> mirror;  ///< explicit partner (default from _l/_r)
   SourceLocation where;
 };
@@ -251,6 +255,14 @@ struct IgnoredComponentSpec {
   SourceLocation where;
 };
 
+/// A model edit applied after the model was read (model_edits.hpp).
+struct AppliedEditSpec {
+  std::string description;  ///< describeModelEdit
+  /// It changes the muscle paths, the muscle list or the coordinates: part
+  /// of the MTU-geometry cache key.
+  bool changesMuscleGeometry = false;
+};
+
 struct ModelSpec {
   std::string name;    ///< <robot name=...>
   std::string file;    ///< the file it was read from
@@ -265,6 +277,7 @@ struct ModelSpec {
   std::vector<ContactSpec> contacts;
   std::vector<MotorSpec> motors;
   std::vector<IgnoredComponentSpec> ignoredComponents;
+  std::vector<AppliedEditSpec> appliedEdits;  ///< in the order applied
 
   const LinkSpec* findLink(const std::string& name) const;
   const JointSpec* findJoint(const std::string& name) const;
