@@ -56,9 +56,10 @@ set_tests_properties(install.consumer_builds_against_installed_package PROPERTIE
 endif()
 
 # `predgait check-derivatives` on problem files that compose goals: every
-# goal and constraint at once, and PredSim's 3D-walking objective.
+# goal and constraint at once, PredSim's 3D-walking objective, and a model
+# changed by model edits (docs/model-edits.md).
 if(NOT PREDGAIT_ONLY)
-  foreach(problem every_goal predsim_style)
+  foreach(problem every_goal predsim_style model_edits)
     add_test(NAME gait.cli_check_derivatives_${problem}
       COMMAND predgait_cli check-derivatives ${CMAKE_CURRENT_SOURCE_DIR}/data/problems/${problem}_biped3d.json)
     set_tests_properties(gait.cli_check_derivatives_${problem} PROPERTIES LABELS "gait" TIMEOUT 300)

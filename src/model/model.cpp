@@ -15,36 +15,12 @@ namespace predgait {
 
 namespace {
 
-// Mass properties summed about a node's origin, in node axes, so links welded
-// to the same node can be merged in any order.
-struct MassSum {
-  double mass = 0.0;
-  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertiaAboutOrigin = Eigen::Matrix3d::Zero();
-
-  void add(const LinkSpec& link, const RigidTransform& linkInNode) {
-    if (!link.hasInertial || link.mass <= 0.0) return;
-    const Eigen::Vector3d c = linkInNode.rotation * link.centerOfMass + linkInNode.translation;
-    const Eigen::Matrix3d Ic = linkInNode.rotation * link.inertia * linkInNode.rotation.transpose();
-    mass += link.mass;
-    firstMoment += link.mass * c;
-    inertiaAboutOrigin += Ic + link.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-  }
-  void storeIn(multibody::TreeNode& node) const {
-    node.mass = mass;
-    if (mass <= 0.0) return;
-    const Eigen::Vector3d c = firstMoment / mass;
-    node.centerOfMass = c;
-    node.inertiaAboutCom =
-        inertiaAboutOrigin - mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-  }
-};
-
-RigidTransform compose(const RigidTransform& a, const RigidTransform& b) {
-  RigidTransform out;
-  out.rotation = a.rotation * b.rotation;
-  out.translation = a.rotation * b.translation + a.translation;
-  return out;
+// The links welded to a node, summed about its origin in its axes.
+void storeMass(const MassSum& sum, multibody::TreeNode& node) {
+  node.mass = sum.mass;
+  if (sum.mass <= 0.0) return;
+  node.centerOfMass = sum.centerOfMass();
+  node.inertiaAboutCom = sum.inertiaAboutCenterOfMass();
 }
 
 // The mirror of an axis given in ground: the reflection z -> -z (x forward,
@@ -101,7 +77,7 @@ void Model::buildTree() {
         for (const JointSpec* joint : found->second) {
           const LinkSpec* child = s.findLink(joint->child);
           if (!child) throw InputError(joint->where, "joint name=\"" + joint->name + "\"", "unknown child link");
-          const RigidTransform jointInNode = compose(linkInNode, joint->origin);
+          const RigidTransform jointInNode = linkInNode * joint->origin;
           Body body;
           body.name = child->name;
           body.mass = child->hasInertial ? child->mass : 0.0;
@@ -154,7 +130,7 @@ void Model::buildTree() {
         }
       };
   visit(s.groundLink, -1, RigidTransform());
-  for (size_t i = 0; i < nodes.size(); ++i) massOfNode[i].storeIn(nodes[i]);
+  for (size_t i = 0; i < nodes.size(); ++i) storeMass(massOfNode[i], nodes[i]);
   for (const auto& [node, coordinate] : coupledNodes) {
     nodes[node].coordinate = findCoordinate(coordinate);
     if (nodes[node].coordinate < 0)

@@ -24,20 +24,6 @@ const char* const kKinds[] = {"remove_muscles",     "set_muscle_parameters", "ad
                               "set_passive_torques"};
 static_assert(sizeof(kKinds) / sizeof(kKinds[0]) == std::variant_size_v<ModelEditData>);
 
-RigidTransform compose(const RigidTransform& a, const RigidTransform& b) {
-  RigidTransform out;
-  out.rotation = a.rotation * b.rotation;
-  out.translation = a.rotation * b.translation + a.translation;
-  return out;
-}
-
-RigidTransform inverse(const RigidTransform& a) {
-  RigidTransform out;
-  out.rotation = a.rotation.transpose();
-  out.translation = -(out.rotation * a.translation);
-  return out;
-}
-
 // A joint's axes at the reference pose: direct axes at zero are the
 // identity; coupled ones move by their function's value at zero.
 RigidTransform axesAtReference(const JointSpec& joint) {
@@ -49,7 +35,7 @@ RigidTransform axesAtReference(const JointSpec& joint) {
       step.rotation = Eigen::AngleAxisd(d, axis.direction.normalized()).toRotationMatrix();
     else
       step.translation = d * axis.direction.normalized();
-    t = compose(t, step);
+    t = t * step;
   }
   return t;
 }
@@ -62,7 +48,7 @@ const JointSpec* jointWithChild(const ModelSpec& spec, const std::string& link) 
 
 // The frame of a joint (before its axes) in ground at the reference pose.
 RigidTransform jointFrameAtReference(const ModelSpec& spec, const JointSpec& joint) {
-  return compose(linkInGroundAtReference(spec, joint.parent), joint.origin);
+  return linkInGroundAtReference(spec, joint.parent) * joint.origin;
 }
 
 std::string list(const std::vector<std::string>& names) {
@@ -104,6 +90,9 @@ std::string describeLimit(const LimitTorqueSpec& l) {
          " lower_gain=" + formatNumber(l.lowerGain) + " lower_rate=" + formatNumber(l.lowerRate) +
          " upper_gain=" + formatNumber(l.upperGain) + " upper_rate=" + formatNumber(l.upperRate) + "}";
 }
+
+// An added motor's name: given, else motor_COORDINATE (sided if the coordinate is).
+std::string addedMotorName(const AddMotorEdit& e) { return e.motor.name.empty() ? "motor_" + e.motor.coordinate : e.motor.name; }
 
 struct DescribeVisitor {
   std::string kind;
@@ -167,7 +156,7 @@ struct DescribeVisitor {
   }
   std::string operator()(const AddMotorEdit& e) const {
     Describer d(kind);
-    d.add("name", e.motor.name).add("coordinate", e.motor.coordinate);
+    d.add("name", addedMotorName(e)).add("coordinate", e.motor.coordinate);
     d.number("optimal_force", e.motor.optimalTorque).number("time_constant", e.motor.timeConstant);
     if (e.bothSides) d.add("both_sides", "true");
     return d.str();
@@ -293,7 +282,7 @@ public:
         if (number != 0 ? static_cast<int>(i) + 1 != number : p.link != fromName) continue;
         if (p.link == toName) fail("point " + std::to_string(i + 1) + " of muscle " + inQuotes(n) + " is on " + inQuotes(toName) + " already");
         const RigidTransform from = linkInGroundAtReference(s_, p.link);
-        const RigidTransform change = compose(inverse(to), from);  // old link frame -> new link frame
+        const RigidTransform change = to.inverse() * from;  // old link frame -> new link frame
         for (int k = 0; k < 3; ++k)
           if (p.moving[k]) p.moving[k]->direction = (change.rotation * p.movingDirection(k)).eval();
         p.location = change.rotation * p.location + change.translation;
@@ -422,7 +411,7 @@ public:
     positive(mo.optimalTorque, "optimal_force");
     positive(mo.timeConstant, "time_constant");
     std::vector<MotorSpec> added = {mo};
-    if (added[0].name.empty()) added[0].name = "motor_" + mo.coordinate;
+    added[0].name = addedMotorName(e);
     if (e.bothSides) {
       MotorSpec m = added[0];
       m.name = mirroredName(m.name);
@@ -605,29 +594,16 @@ private:
       if (!coordinates.count(c.name) && c.mirror && coordinates.count(*c.mirror))
         fail("coordinate " + inQuotes(c.name) + " names " + inQuotes(*c.mirror) + ", which this edit removes, as its mirror");
 
-    // Mass, first moment and inertia about the parent's origin, in the
-    // parent's axes, in the reference pose (MassSum in model.cpp, by link).
+    // Everything summed about the parent's origin in its axes, in the reference pose.
     const RigidTransform parentInGround = linkInGroundAtReference(s_, parentName);
-    double mass = 0.0;
-    Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-    auto add = [&](const LinkSpec& l, const RigidTransform& inParent) {
-      if (!l.hasInertial || l.mass <= 0.0) return;
-      const Eigen::Vector3d c = inParent.rotation * l.centerOfMass + inParent.translation;
-      mass += l.mass;
-      firstMoment += l.mass * c;
-      inertia += inParent.rotation * l.inertia * inParent.rotation.transpose() +
-                 l.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-    };
-    add(parentLink, RigidTransform());
+    MassSum sum;
+    sum.add(parentLink, RigidTransform());
     for (const LinkSpec& l : s_.links)
-      if (links.count(l.name)) add(l, compose(inverse(parentInGround), linkInGroundAtReference(s_, l.name)));
+      if (links.count(l.name)) sum.add(l, parentInGround.inverse() * linkInGroundAtReference(s_, l.name));
     LinkSpec& parent = link(parentName);
-    const Eigen::Vector3d c = firstMoment / mass;
-    parent.mass = mass;
-    parent.centerOfMass = c;
-    parent.inertia = inertia - mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
-    parent.inertia = (0.5 * (parent.inertia + parent.inertia.transpose())).eval();
+    parent.mass = sum.mass;
+    parent.centerOfMass = sum.centerOfMass();
+    parent.inertia = sum.inertiaAboutCenterOfMass();
 
     auto gone = [&](const std::string& n, const std::set<std::string>& set) { return set.count(n) > 0; };
     s_.links.erase(std::remove_if(s_.links.begin(), s_.links.end(), [&](const LinkSpec& l) { return gone(l.name, links); }),
@@ -669,7 +645,7 @@ RigidTransform linkInGroundAtReference(const ModelSpec& spec, const std::string&
     const JointSpec* j = jointWithChild(spec, at);
     if (!j || depth > spec.joints.size())
       throw Error("model " + spec.name + ": link \"" + link + "\" is not connected to the ground");
-    x = compose(compose(j->origin, axesAtReference(*j)), x);
+    x = j->origin * axesAtReference(*j) * x;
     at = j->parent;
   }
   return x;

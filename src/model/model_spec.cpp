@@ -24,6 +24,20 @@ const CoordinateSpec* ModelSpec::findCoordinate(const std::string& n) const {
 
 const WrapSurfaceSpec* ModelSpec::findWrap(const std::string& n) const { return findByName(wraps, n); }
 
+void MassSum::add(const LinkSpec& link, const RigidTransform& linkInFrame) {
+  if (!link.hasInertial || link.mass <= 0.0) return;
+  const Eigen::Vector3d c = linkInFrame.rotation * link.centerOfMass + linkInFrame.translation;
+  const Eigen::Matrix3d Ic = linkInFrame.rotation * link.inertia * linkInFrame.rotation.transpose();
+  mass += link.mass;
+  firstMoment += link.mass * c;
+  inertiaAboutOrigin += Ic + link.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+}
+
+Eigen::Matrix3d MassSum::inertiaAboutCenterOfMass() const {
+  const Eigen::Vector3d c = centerOfMass();
+  return inertiaAboutOrigin - mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+}
+
 std::string wrapQuadrantName(const WrapQuadrant& q) {
   if (!q.constrained()) return "all";
   return std::string(q.sign > 0 ? "+" : "-") + static_cast<char>('x' + q.axis);

@@ -55,7 +55,10 @@ std::string muscleGeometryCacheFile(const std::string& modelFile);
 
 /// Reads the cache beside the model file if its key matches the model and
 /// settings; otherwise fits and writes the cache (atomically; an unwritable
-/// folder is reported on stderr and the fit is still returned).
+/// folder is reported on stderr and the fit is still returned). A model
+/// whose applied edits change its muscle geometry (ModelSpec::appliedEdits)
+/// uses "<stem>.edited-<hash of those edits>.mtu-polynomials" instead, so
+/// that variants and the nominal model keep their own caches.
 /// With `refit`, the cache is ignored (and rewritten).
 MuscleGeometrySet loadOrFitMuscleGeometry(const Model& model, const MuscleGeometrySettings& settings = {},
                                           bool refit = false);

@@ -21,6 +21,11 @@ namespace predgait {
 struct RigidTransform {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  /// This transform after `inner` (inner's child frame in this one's parent frame).
+  RigidTransform operator*(const RigidTransform& inner) const {
+    return {rotation * inner.rotation, rotation * inner.translation + translation};
+  }
+  RigidTransform inverse() const { return {rotation.transpose(), -(rotation.transpose() * translation)}; }
 };
 
 enum class AxisKind { Rotation, Translation };
@@ -253,6 +258,20 @@ struct IgnoredComponentSpec {
   std::string reason;
   std::string source;  ///< "FILE:LINE" in the file it was imported from
   SourceLocation where;
+};
+
+/// Mass properties of links summed about one frame's origin, in its axes,
+/// so that links merged into one rigid body (welded to it, or a removed
+/// chain joined to its parent) add up in any order (parallel-axis theorem).
+struct MassSum {
+  double mass = 0.0;
+  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertiaAboutOrigin = Eigen::Matrix3d::Zero();
+  /// Adds a link whose frame is `linkInFrame` in the sum's frame (nothing
+  /// for a link without mass).
+  void add(const LinkSpec& link, const RigidTransform& linkInFrame);
+  Eigen::Vector3d centerOfMass() const { return firstMoment / mass; }  ///< mass > 0
+  Eigen::Matrix3d inertiaAboutCenterOfMass() const;                    ///< mass > 0
 };
 
 /// A model edit applied after the model was read (model_edits.hpp).
