@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using namespace predgait;
 
 fs::path write(const std::string& name, const std::string& text) {
-  const fs::path f = testing::gaitScratchFolder() / name;
+  const fs::path f = predgait::testing::gaitScratchFolder() / name;
   std::ofstream(f) << text;
   return f;
 }
@@ -116,7 +116,7 @@ TEST(ModelEditFiles, BadEntriesAreRefusedNamingFileLineAndKey) {
 }
 
 TEST(ModelEditFiles, ProblemFileEditsNameTheirLine) {
-  testing::expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1,
+  predgait::testing::expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1,
   "model_edits": [
     {"edit": "lock_coordinates", "coordinates": "pelvis_list", "half_width": -1},
     {"edit": "unknown"}
@@ -162,7 +162,9 @@ TEST(ModelEditFiles, ProblemFileWithVariantBuildsTheEditedProblem) {
   for (const auto& mu : p.dynamics().muscles()) {
     const double scale = mu.name.rfind("soleus", 0) == 0 ? 1.5 : mu.name.rfind("glut_med", 0) == 0 ? 2.0 : 1.0;
     EXPECT_NEAR(mu.simple.maxIsometricForce, scale * 2.15 * bw, 1e-9) << mu.name;
-    if (mu.name.rfind("soleus", 0) == 0) EXPECT_EQ(mu.simple.passiveStiffness, 1.0);
+    if (mu.name.rfind("soleus", 0) == 0) {
+      EXPECT_EQ(mu.simple.passiveStiffness, 1.0);
+    }
   }
   const CoordinateSpec& hip = *s.findCoordinate("hip_flexion_l");
   EXPECT_EQ(hip.limitTorque->upperGain, 2.44);
@@ -173,7 +175,7 @@ TEST(ModelEditFiles, ProblemFileWithVariantBuildsTheEditedProblem) {
 // A variant that changes the geometry gets a cache of its own beside the
 // model, and its solve writes the edits into summary.json.
 TEST(ModelEditFiles, EditedGeometryIsCachedApartAndSummaryListsTheEdits) {
-  const fs::path d = testing::gaitScratchFolder() / "edited_geometry";
+  const fs::path d = predgait::testing::gaitScratchFolder() / "edited_geometry";
   fs::remove_all(d);
   fs::create_directories(d);
   fs::copy_file(findModelFile("biped3d/biped3d.urdf"), d / "biped3d.urdf");
