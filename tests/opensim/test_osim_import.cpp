@@ -71,9 +71,7 @@ RigidTransform X(const Matrix3d& R, const Vector3d& p) {
   return x;
 }
 RigidTransform offset(const Vector3d& t, const Vector3d& o) { return X(xyz(o.x(), o.y(), o.z()), t); }
-RigidTransform operator*(const RigidTransform& a, const RigidTransform& b) {
-  return X(a.rotation * b.rotation, a.rotation * b.translation + a.translation);
-}
+// (RigidTransform's own operator* composes two transforms.)
 RigidTransform inv(const RigidTransform& a) { return X(a.rotation.transpose(), -(a.rotation.transpose() * a.translation)); }
 Vector3d operator*(const RigidTransform& a, const Vector3d& p) { return a.rotation * p + a.translation; }
 
