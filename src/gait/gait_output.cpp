@@ -157,6 +157,11 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   nlohmann::json j;
   j["model"] = problem.model().name();
   j["model_file"] = problem.model().spec().file;  // the model as solved is copied beside: model.urdf
+  if (!problem.model().spec().appliedEdits.empty()) {
+    // The edits the model was built with (docs/model-edits.md), so a variant's results say what it was.
+    j["model_edits"] = nlohmann::json::array();
+    for (const AppliedEditSpec& e : problem.model().spec().appliedEdits) j["model_edits"].push_back(e.description);
+  }
   j["muscle_model"] = problem.dynamics().hasTendonStates() ? "hill" : "simple";
   j["status"] = s.solve.status;
   j["converged"] = s.solve.converged;

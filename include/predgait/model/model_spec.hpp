@@ -21,6 +21,11 @@ namespace predgait {
 struct RigidTransform {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  /// This transform after `inner` (inner's child frame in this one's parent frame).
+  RigidTransform operator*(const RigidTransform& inner) const {
+    return {rotation * inner.rotation, rotation * inner.translation + translation};
+  }
+  RigidTransform inverse() const { return {rotation.transpose(), -(rotation.transpose() * translation)}; }
 };
 
 enum class AxisKind { Rotation, Translation };
@@ -197,6 +202,10 @@ struct MuscleSpec {
   /// overrides the problem's global value.
   std::optional<double> restLength;
   std::optional<double> passiveStiffness;
+  /// Multiplies F_max where the problem gives every MTU the same one (the
+  /// simple model's F_max in body weights); model edits that scale or add
+  /// F_max change it as they change maxIsometricForce.
+  double maxForceScale = 1.0;
   std::optional<std::string> mirror;  ///< explicit partner (default from _l/_r)
   SourceLocation where;
 };
@@ -251,6 +260,28 @@ struct IgnoredComponentSpec {
   SourceLocation where;
 };
 
+/// Mass properties of links summed about one frame's origin, in its axes,
+/// so that links merged into one rigid body (welded to it, or a removed
+/// chain joined to its parent) add up in any order (parallel-axis theorem).
+struct MassSum {
+  double mass = 0.0;
+  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertiaAboutOrigin = Eigen::Matrix3d::Zero();
+  /// Adds a link whose frame is `linkInFrame` in the sum's frame (nothing
+  /// for a link without mass).
+  void add(const LinkSpec& link, const RigidTransform& linkInFrame);
+  Eigen::Vector3d centerOfMass() const { return firstMoment / mass; }  ///< mass > 0
+  Eigen::Matrix3d inertiaAboutCenterOfMass() const;                    ///< mass > 0
+};
+
+/// A model edit applied after the model was read (model_edits.hpp).
+struct AppliedEditSpec {
+  std::string description;  ///< describeModelEdit
+  /// It changes the muscle paths, the muscle list or the coordinates: part
+  /// of the MTU-geometry cache key.
+  bool changesMuscleGeometry = false;
+};
+
 struct ModelSpec {
   std::string name;    ///< <robot name=...>
   std::string file;    ///< the file it was read from
@@ -265,6 +296,7 @@ struct ModelSpec {
   std::vector<ContactSpec> contacts;
   std::vector<MotorSpec> motors;
   std::vector<IgnoredComponentSpec> ignoredComponents;
+  std::vector<AppliedEditSpec> appliedEdits;  ///< in the order applied
 
   const LinkSpec* findLink(const std::string& name) const;
   const JointSpec* findJoint(const std::string& name) const;
