@@ -101,6 +101,7 @@ endfunction()
 predgait_concept(core PUBLIC Threads::Threads PRIVATE tinyxml2::tinyxml2)
 predgait_concept(numdiff DEPENDS core)
 predgait_concept(multibody DEPENDS core)
+predgait_concept(analysis DEPENDS core)
 predgait_concept(muscle DEPENDS core)
 predgait_concept(actuator DEPENDS core)
 predgait_concept(contact DEPENDS core)
@@ -113,7 +114,7 @@ predgait_concept(geometry DEPENDS core numdiff multibody muscle model)
 predgait_concept(opensim DEPENDS core multibody muscle model PRIVATE tinyxml2::tinyxml2)
 predgait_concept(io DEPENDS core model)
 predgait_concept(simulation DEPENDS core multibody contact model io)
-predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry solver ocp io
+predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry solver ocp io analysis
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 add_library(predgait INTERFACE)

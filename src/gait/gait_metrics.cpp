@@ -27,24 +27,4 @@ double percentCongruity(const Eigen::VectorXd& time, const Eigen::VectorXd& kine
   return 100.0 * same / (time[time.size() - 1] - time[0]);
 }
 
-double phaseLagDegrees(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  const Eigen::Index n = a.size();
-  if (n < 2 || b.size() != n) throw Error("phaseLagDegrees: the signals need the same length >= 2");
-  const Eigen::VectorXd da = a.array() - a.mean(), db = b.array() - b.mean();
-  Eigen::Index best = 0;
-  double bestValue = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index lag = 0; lag < n; ++lag) {
-    double c = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) c += da[i] * db[(i + lag) % n];
-    if (c > bestValue) {
-      bestValue = c;
-      best = lag;
-    }
-  }
-  // b(t + lag) matches a(t): b lags a by `lag` samples.
-  double fraction = static_cast<double>(best) / n;
-  if (fraction > 0.5) fraction -= 1.0;
-  return 360.0 * fraction;
-}
-
 }  // namespace predgait::gait

@@ -181,6 +181,12 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   nlohmann::json terms = nlohmann::json::object();
   for (const auto& [name, value] : s.objectiveTerms) terms[name] = value;
   j["objective_terms"] = terms;
+  // Each term's goal kind (term k is goal k), so analyses can group terms
+  // (e.g. the muscle and the motor effort) without parsing labels.
+  nlohmann::json kinds = nlohmann::json::object();
+  for (size_t k = 0; k < s.objectiveTerms.size() && static_cast<int>(k) < problem.numGoals(); ++k)
+    kinds[s.objectiveTerms[k].first] = problem.goal(static_cast<int>(k)).kind();
+  j["objective_term_goals"] = kinds;
   {
     // The composition solved, in problem-file form, so a result says what it optimised.
     const nlohmann::json c = nlohmann::json::parse(

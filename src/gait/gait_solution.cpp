@@ -4,6 +4,7 @@
 
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
+#include "predgait/multibody/centroidal_momentum.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
 #include "predgait/muscle/activation_dynamics.hpp"
@@ -129,6 +130,7 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
   // ---- Per row: the node dynamics (forces), kinematics (COM, momentum).
   MusculoskeletalDynamics::Data d(dyn);
   multibody::TreeData kin(model.tree());
+  multibody::CentroidalMomentum momentum;
   const double mass = model.tree().totalMass();
   const double weight = model.totalMass() * model.spec().gravity.norm();
   const double height = model.spec().groundPlane.height;
@@ -200,31 +202,13 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
     // COM and angular momentum about it.
     const Eigen::Map<const Eigen::VectorXd> q(in.q, n), qdot(in.qdot, n);
     multibody::forwardKinematics(model.tree(), kin, q, qdot);
-    Eigen::Vector3d com = Eigen::Vector3d::Zero(), vcom = Eigen::Vector3d::Zero();
-    std::vector<Eigen::Vector3d> c(segments.size()), v(segments.size());
-    for (size_t i = 0; i < segments.size(); ++i) {
-      const int node = segments[i].node;
-      const auto& tn = model.tree().node(node);
-      c[i] = kin.position[node] + kin.rotation[node] * tn.centerOfMass;
-      v[i] = multibody::pointVelocity(kin.velocity[node], c[i]);
-      com += tn.mass * c[i];
-      vcom += tn.mass * v[i];
-    }
-    com /= mass;
-    vcom /= mass;
-    s.centerOfMass.values.block<1, 3>(r, 0) = com.transpose();
-    s.centerOfMass.values.block<1, 3>(r, 3) = vcom.transpose();
-    Eigen::Vector3d H = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < segments.size(); ++i) {
-      const int node = segments[i].node;
-      const auto& tn = model.tree().node(node);
-      const Eigen::Matrix3d I = kin.rotation[node] * tn.inertiaAboutCom * kin.rotation[node].transpose();
-      const Eigen::Vector3d w = kin.velocity[node].head<3>();
-      const Eigen::Vector3d Hi = I * w + tn.mass * (c[i] - com).cross(v[i] - vcom);
-      s.angularMomentum.values.block<1, 3>(r, 3 + 3 * i) = Hi.transpose();
-      H += Hi;
-    }
-    s.angularMomentum.values.block<1, 3>(r, 0) = H.transpose();
+    multibody::centroidalMomentum(model.tree(), kin, momentum);
+    s.centerOfMass.values.block<1, 3>(r, 0) = momentum.centerOfMass.transpose();
+    s.centerOfMass.values.block<1, 3>(r, 3) = momentum.comVelocity.transpose();
+    for (size_t i = 0; i < segments.size(); ++i)
+      s.angularMomentum.values.block<1, 3>(r, 3 + 3 * i) = momentum.node[segments[i].node].transpose();
+    s.angularMomentum.values.block<1, 3>(r, 0) = momentum.total.transpose();
+    const Eigen::Vector3d& vcom = momentum.comVelocity;
 
     // Energy rates of the COM: M a_com = sum of ground forces + M g.
     const Eigen::Vector3d g = model.spec().gravity;

@@ -124,7 +124,8 @@ std::string renderLinePlots(const std::vector<LinePlot>& panels, int columns, in
 }
 
 std::string renderHeatMap(const HeatMap& map, int width) {
-  const double left = 110, right = 70, top = 34, bottom = 42, rowHeight = 14;
+  const double left = 110, right = 70, top = 34, rowHeight = 14;
+  const double bottom = map.columnLabels.empty() ? 42 : 110;
   const Eigen::Index nr = map.values.rows(), ncols = map.values.cols();
   const double height = top + bottom + rowHeight * nr;
   const double pw = width - left - right;
@@ -155,7 +156,13 @@ std::string renderHeatMap(const HeatMap& map, int width) {
   }
   os << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << rowHeight * nr
      << "\" fill=\"none\" stroke=\"#444\"/>\n";
-  if (map.x.size() > 1) {
+  if (!map.columnLabels.empty()) {
+    for (size_t j = 0; j < map.columnLabels.size() && static_cast<Eigen::Index>(j) < ncols; ++j) {
+      const double x = left + cw * (j + 0.5), y = top + rowHeight * nr + 8;
+      os << "<text x=\"" << x << "\" y=\"" << y << "\" transform=\"rotate(40 " << x << " " << y
+         << ")\" font-size=\"9\">" << escape(map.columnLabels[j]) << "</text>\n";
+    }
+  } else if (map.x.size() > 1) {
     const double x0 = map.x[0], x1 = map.x[map.x.size() - 1], step = tickStep(x1 - x0, 5);
     for (double t = std::ceil(x0 / step) * step; t <= x1 + 1e-9; t += step)
       os << "<text x=\"" << left + (t - x0) / (x1 - x0) * pw << "\" y=\"" << top + rowHeight * nr + 14
@@ -172,6 +179,58 @@ std::string renderHeatMap(const HeatMap& map, int width) {
   os << "<text x=\"" << width - right + 32 << "\" y=\"" << top + 8 << "\" font-size=\"10\">" << number(map.maxValue)
      << "</text>\n<text x=\"" << width - right + 32 << "\" y=\"" << top + 160 << "\" font-size=\"10\">"
      << number(map.minValue) << "</text>\n";
+  os << "</svg>\n";
+  return os.str();
+}
+
+std::string renderBarChart(const BarChart& chart, int width, int height) {
+  const double left = 70, right = 20, top = 34, bottom = 90;
+  const double pw = width - left - right, ph = height - top - bottom;
+  const Eigen::Index nc = chart.values.rows(), ns = chart.values.cols();
+  double lo = 0.0, hi = 0.0;
+  if (chart.values.size() > 0) {
+    lo = std::min(0.0, chart.values.minCoeff());
+    hi = std::max(0.0, chart.values.maxCoeff());
+  }
+  if (!(hi > lo)) hi = lo + 1.0;
+  const double pad = 0.05 * (hi - lo);
+  if (lo < 0.0) lo -= pad;
+  hi += pad;
+  auto yOf = [&](double v) { return top + (hi - v) / (hi - lo) * ph; };
+  std::ostringstream os;
+  os << std::setprecision(6);
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+     << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  os << "<text x=\"" << left + pw / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">"
+     << escape(chart.title) << "</text>\n";
+  const double step = tickStep(hi - lo, 5);
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-12; t += step) {
+    os << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << yOf(t) << "\" y2=\"" << yOf(t)
+       << "\" stroke=\"#ddd\"/>\n<text x=\"" << left - 4 << "\" y=\"" << yOf(t) + 3
+       << "\" text-anchor=\"end\" font-size=\"10\">" << number(std::abs(t) < 1e-12 * step ? 0.0 : t) << "</text>\n";
+  }
+  const double gw = nc > 0 ? pw / nc : pw, bw = ns > 0 ? 0.8 * gw / ns : 0.0;
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    for (Eigen::Index k = 0; k < ns; ++k) {
+      const double v = chart.values(c, k), y0 = yOf(std::max(v, 0.0)), y1 = yOf(std::min(v, 0.0));
+      os << "<rect x=\"" << left + gw * c + 0.1 * gw + bw * k << "\" y=\"" << y0 << "\" width=\"" << bw
+         << "\" height=\"" << y1 - y0 << "\" fill=\"" << kPalette[k % 10] << "\"/>\n";
+    }
+    if (c < static_cast<Eigen::Index>(chart.categories.size())) {
+      const double x = left + gw * (c + 0.5), y = top + ph + 12;
+      os << "<text x=\"" << x << "\" y=\"" << y << "\" transform=\"rotate(30 " << x << " " << y
+         << ")\" font-size=\"10\">" << escape(chart.categories[c]) << "</text>\n";
+    }
+  }
+  os << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << yOf(0.0) << "\" y2=\"" << yOf(0.0)
+     << "\" stroke=\"#444\"/>\n";
+  os << "<text x=\"14\" y=\"" << top + ph / 2 << "\" transform=\"rotate(-90 14 " << top + ph / 2
+     << ")\" text-anchor=\"middle\" font-size=\"11\">" << escape(chart.yLabel) << "</text>\n";
+  for (size_t k = 0; k < chart.seriesLabels.size(); ++k)
+    os << "<rect x=\"" << left + 8 + 130 * (k % 5) << "\" y=\"" << height - 22 - 14 * (k / 5)
+       << "\" width=\"10\" height=\"10\" fill=\"" << kPalette[k % 10] << "\"/>\n<text x=\""
+       << left + 22 + 130 * (k % 5) << "\" y=\"" << height - 13 - 14 * (k / 5) << "\" font-size=\"10\">"
+       << escape(chart.seriesLabels[k]) << "</text>\n";
   os << "</svg>\n";
   return os.str();
 }

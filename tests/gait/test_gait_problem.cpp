@@ -233,7 +233,7 @@ TEST(GaitStudyFile, BadContentIsAClearError) {
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": "fast"})", "finite number");
 }
 
-TEST(GaitMetrics, PercentCongruityAndPhaseLagKnownAnswers) {
+TEST(GaitMetrics, PercentCongruityKnownAnswers) {
   const int n = 400;
   Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n + 1, 0.0, 1.0);
   Eigen::VectorXd s = (2 * M_PI * t).array().sin(), c = (2 * M_PI * t).array().cos();
@@ -241,12 +241,4 @@ TEST(GaitMetrics, PercentCongruityAndPhaseLagKnownAnswers) {
   EXPECT_NEAR(gait::percentCongruity(t, s, c), 50.0, 0.5);
   EXPECT_NEAR(gait::percentCongruity(t, s, s), 100.0, 0.5);
   EXPECT_NEAR(gait::percentCongruity(t, s, -s), 0.0, 0.5);
-  // A quarter-cycle delay is 90 degrees.
-  Eigen::VectorXd a(n), b(n);
-  for (int i = 0; i < n; ++i) {
-    a[i] = std::sin(2 * M_PI * i / n);
-    b[i] = std::sin(2 * M_PI * (i - n / 4.0) / n);
-  }
-  EXPECT_NEAR(gait::phaseLagDegrees(a, b), 90.0, 1.0);
-  EXPECT_NEAR(gait::phaseLagDegrees(b, a), -90.0, 1.0);
 }

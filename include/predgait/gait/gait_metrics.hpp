@@ -38,9 +38,4 @@ struct GaitMetrics {
 double percentCongruity(const Eigen::VectorXd& time, const Eigen::VectorXd& kineticRate,
                         const Eigen::VectorXd& potentialRate);
 
-/// The lag (fraction of the cycle, x 360 degrees) maximising the circular
-/// cross-correlation of two periodic signals on a uniform grid of one cycle:
-/// positive when b lags a.
-double phaseLagDegrees(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
-
 }  // namespace predgait::gait

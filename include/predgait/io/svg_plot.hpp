@@ -32,8 +32,22 @@ struct HeatMap {
   Eigen::VectorXd x;        ///< column positions (e.g. % gait cycle)
   Eigen::MatrixXd values;   ///< rows x x.size()
   double minValue = 0.0, maxValue = 1.0;
+  /// Set for a table of named columns (e.g. one per coordinate): drawn under
+  /// the columns instead of numeric ticks of x.
+  std::vector<std::string> columnLabels;
 };
 
 std::string renderHeatMap(const HeatMap& map, int width = 760);
+
+/// Grouped bars: one group per category, one bar per series in each group;
+/// values may be negative (bars hang from the zero line).
+struct BarChart {
+  std::string title, yLabel;
+  std::vector<std::string> categories;
+  std::vector<std::string> seriesLabels;
+  Eigen::MatrixXd values;  ///< categories x series
+};
+
+std::string renderBarChart(const BarChart& chart, int width = 760, int height = 360);
 
 }  // namespace predgait::svg
