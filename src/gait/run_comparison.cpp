@@ -387,4 +387,107 @@ void writeRunComparisonReport(const std::vector<RunComparison>& runs, const std:
   write(basename + ".md", md.str());
 }
 
+namespace {
+
+// Report keys, read strictly: the errors name the file and the key path.
+class ReportReader {
+public:
+  ReportReader(std::string file, std::string prefix) : file_(std::move(file)), prefix_(std::move(prefix)) {}
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    throw InputError({file_, 0}, "\"" + prefix_ + (key.empty() ? "" : "." + key) + "\"", message);
+  }
+  std::string text(const nlohmann::json& v, const std::string& key) const {
+    if (!v.is_string() || v.get<std::string>().empty()) fail(key, "must be a non-empty string");
+    return v.get<std::string>();
+  }
+  std::vector<std::string> texts(const nlohmann::json& v, const std::string& key) const {
+    if (!v.is_array()) fail(key, "must be a list of strings");
+    std::vector<std::string> out;
+    for (size_t i = 0; i < v.size(); ++i) out.push_back(text(v[i], key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  SignalRef signal(const nlohmann::json& v, const std::string& key) const {
+    std::string s = text(v, key);
+    SignalRef r;
+    if (s[0] == '-') {
+      r.negate = true;
+      s.erase(0, 1);
+    }
+    if (s.empty()) fail(key, "names no coordinate");
+    r.coordinate = s;
+    return r;
+  }
+
+private:
+  std::string file_, prefix_;
+};
+
+}  // namespace
+
+RunComparisonReport parseRunComparisonReport(const std::string& jsonText, const std::string& file,
+                                             const std::string& keyPrefix) {
+  const ReportReader in(file, keyPrefix);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(jsonText);
+  } catch (const nlohmann::json::exception& e) {
+    in.fail("", std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) in.fail("", "must be an object");
+  RunComparisonReport r;
+  for (const auto& [key, v] : j.items()) {
+    if (key == "comment") continue;
+    if (key == "title") r.title = in.text(v, key);
+    else if (key == "basename") r.basename = in.text(v, key);
+    else if (key == "reference") r.reference = in.text(v, key);
+    else if (key == "highlight") r.highlight = in.text(v, key);
+    else if (key == "samples") {
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 8 || v.get<std::int64_t>() > 100000)
+        in.fail(key, "must be a whole number from 8 to 100000");
+      r.settings.samples = v.get<int>();
+    } else if (key == "peak_to_peak") r.settings.amplitudeCoordinates = in.texts(v, key);
+    else if (key == "phase_lags") {
+      if (!v.is_array()) in.fail(key, "must be a list of {\"label\", \"a\", \"b\"}");
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string at = key + "[" + std::to_string(i) + "]";
+        if (!v[i].is_object()) in.fail(at, "must be {\"label\", \"a\", \"b\"}");
+        for (const auto& [k, x] : v[i].items())
+          if (k != "label" && k != "a" && k != "b" && k != "comment") in.fail(at + "." + k, "unknown key (a typo?)");
+        for (const char* k : {"label", "a", "b"})
+          if (!v[i].contains(k)) in.fail(at + "." + k, "is missing");
+        r.settings.phaseLags.push_back({in.text(v[i]["label"], at + ".label"), in.signal(v[i]["a"], at + ".a"),
+                                        in.signal(v[i]["b"], at + ".b")});
+      }
+    } else if (key == "phase_lags_vs_reference") r.settings.lagsAgainstReference = in.texts(v, key);
+    else if (key == "activation_side") r.settings.activationSide = in.text(v, key);
+    else if (key == "rmsd_excluded") r.settings.rmsdExcluded = in.texts(v, key);
+    else if (key == "momentum_axes") {
+      r.settings.momentumAxes.clear();
+      for (const std::string& a : in.texts(v, key)) {
+        if (a != "x" && a != "y" && a != "z") in.fail(key, "axes are \"x\", \"y\" or \"z\", not \"" + a + "\"");
+        r.settings.momentumAxes.push_back(a[0]);
+      }
+    } else {
+      in.fail(key, "unknown key (a typo?)");
+    }
+  }
+  return r;
+}
+
+void writeRunComparisonReport(const RunComparisonReport& report,
+                              const std::vector<std::pair<std::string, std::string>>& runs, const std::string& folder) {
+  std::vector<RunResults> results;
+  for (const auto& [name, dir] : runs) results.push_back(readRunResults(name, dir));
+  if (results.empty()) throw Error("comparison report: no runs");
+  // The reference first: it is every comparison's baseline and the first row.
+  if (!report.reference.empty()) {
+    const auto it = std::find_if(results.begin(), results.end(), [&](const RunResults& r) { return r.name == report.reference; });
+    if (it == results.end()) throw Error("comparison report: the reference run " + report.reference + " is not among the runs");
+    std::rotate(results.begin(), it, it + 1);
+  }
+  std::vector<RunComparison> cmp;
+  for (const RunResults& r : results) cmp.push_back(compareRun(r, results.front(), report.settings));
+  writeRunComparisonReport(cmp, results, report.settings, folder, report.basename, report.title, report.highlight);
+}
+
 }  // namespace predgait::gait

@@ -163,6 +163,15 @@ TEST(RunComparison, ResultsFoldersAreReadBackAndReported) {
   EXPECT_NEAR(cmp[0].phaseLags[0].second, 36.0, 1.0);
   gait::writeRunComparisonReport(cmp, read, settings(), (dir / "report").string(), "tail_tests", "Tail tests",
                                  "synchronized");
+  // The same through a report description, the reference named second.
+  gait::RunComparisonReport report;
+  report.reference = "nominal";
+  report.basename = "again";
+  report.settings = settings();
+  gait::writeRunComparisonReport(report, {{"synchronized", (dir / "synchronized").string()}, {"nominal", (dir / "nominal").string()}},
+                                 (dir / "report").string());
+  EXPECT_EQ(readFile((dir / "report" / "again.json").string()).substr(0, 200),
+            readFile((dir / "report" / "tail_tests.json").string()).substr(0, 200));
   for (const char* f : {"tail_tests.json", "tail_tests.md", "tail_tests_axial_angles.svg", "tail_tests_phase_lags.svg",
                         "tail_tests_effort.svg", "tail_tests_pc1_H_Y.svg", "tail_tests_angular_momentum.svg",
                         "tail_tests_rmsd.svg"})
@@ -178,4 +187,37 @@ TEST(RunComparison, ResultsFoldersAreReadBackAndReported) {
     EXPECT_NE(std::string(e.what()).find("has no muscles.sto"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+TEST(RunComparison, ReportSettingsAreReadStrictly) {
+  const gait::RunComparisonReport r = gait::parseRunComparisonReport(
+      R"({"title": "Tail tests", "reference": "nominal", "highlight": "sync", "basename": "tail_tests", "samples": 64,
+          "peak_to_peak": ["pelvis_rotation"],
+          "phase_lags": [{"label": "tail vs left hip extension", "a": "-hip_flexion_l", "b": "tail_lateroflexion"}],
+          "phase_lags_vs_reference": ["pelvis_rotation"], "activation_side": "_l", "rmsd_excluded": ["pelvis_tx"],
+          "momentum_axes": ["y", "z"]})",
+      "study.json");
+  EXPECT_EQ(r.title, "Tail tests");
+  EXPECT_EQ(r.settings.samples, 64);
+  ASSERT_EQ(r.settings.phaseLags.size(), 1u);
+  EXPECT_TRUE(r.settings.phaseLags[0].a.negate);
+  EXPECT_EQ(r.settings.phaseLags[0].a.coordinate, "hip_flexion_l");
+  EXPECT_FALSE(r.settings.phaseLags[0].b.negate);
+  EXPECT_EQ(r.settings.activationSide, "_l");
+  EXPECT_EQ(r.settings.momentumAxes, (std::vector<char>{'y', 'z'}));
+  auto expectError = [](const std::string& json, const std::string& part) {
+    try {
+      gait::parseRunComparisonReport(json, "study.json");
+      FAIL() << "no error for " << json;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("study.json"), std::string::npos) << e.what();
+    }
+  };
+  expectError(R"({"peak_too_peak": ["x"]})", "report.peak_too_peak");
+  expectError(R"({"samples": 2})", "from 8 to 100000");
+  expectError(R"({"phase_lags": [{"label": "x", "a": "q"}]})", "report.phase_lags[0].b");
+  expectError(R"({"phase_lags": [{"label": "x", "a": "-", "b": "q"}]})", "names no coordinate");
+  expectError(R"({"momentum_axes": ["w"]})", "not \"w\"");
+  expectError(R"([1, 2])", "must be an object");
 }

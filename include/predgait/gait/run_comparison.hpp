@@ -114,4 +114,25 @@ void writeRunComparisonReport(const std::vector<RunComparison>& runs, const std:
                               const RunComparisonSettings& settings, const std::string& folder,
                               const std::string& basename, const std::string& title, const std::string& highlight);
 
+/// A comparison report as a study file states it (docs/analysis.md,
+/// "Comparison reports"): which run is the reference, which is highlighted,
+/// the file names and title, and the measures' settings.
+struct RunComparisonReport {
+  std::string title = "Run comparison";
+  std::string basename = "comparison";
+  std::string reference;  ///< run name; empty: the first run
+  std::string highlight;  ///< run name whose angular momentum is plotted; may be empty
+  RunComparisonSettings settings;
+};
+
+/// Reads a report object (JSON text). Keys are closed; an error names
+/// `file` and the key: "study.json: <"report.phase_lags[0].a">: ...".
+RunComparisonReport parseRunComparisonReport(const std::string& jsonText, const std::string& file,
+                                             const std::string& keyPrefix = "report");
+
+/// Compares every run with the reference and writes the report into `folder`.
+/// `runs` are (name, results folder) in report order.
+void writeRunComparisonReport(const RunComparisonReport& report,
+                              const std::vector<std::pair<std::string, std::string>>& runs, const std::string& folder);
+
 }  // namespace predgait::gait
