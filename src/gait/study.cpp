@@ -1,5 +1,6 @@
 #include "predgait/gait/study.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -176,7 +177,7 @@ std::string composeRunProblem(const Study& study, const StudyRun& run, const std
 
 Study readStudyText(const std::string& text, const std::string& source, const std::string& folder) {
   const json j = parseStrictJson(source, text);
-  allowOnly(source, j, "", {"comment", "problem", "set", "runs", "grid", "ladder", "bisection"});
+  allowOnly(source, j, "", {"comment", "problem", "set", "runs", "grid", "ladder", "bisection", "report"});
   Study s;
   s.file = source;
   if (!j.contains("problem")) fail(source, "problem", "missing: a problem file's path or the problem as an object");
@@ -204,12 +205,22 @@ Study readStudyText(const std::string& text, const std::string& source, const st
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string where = "runs[" + std::to_string(i) + "]";
       if (!list[i].is_object()) fail(source, where, "must be an object {\"name\": ..., \"set\": {...}}");
-      allowOnly(source, list[i], where, {"name", "set", "comment"});
+      allowOnly(source, list[i], where, {"name", "set", "warm_start_from", "comment"});
       StudyRun run;
       if (!list[i].contains("name") || !list[i].at("name").is_string()) fail(source, where + ".name", "missing");
       run.name = list[i].at("name").get<std::string>();
       checkName(source, where + ".name", run.name);
       if (list[i].contains("set")) run.settings = settingsOf(source, list[i].at("set"), where + ".set");
+      if (list[i].contains("warm_start_from")) {
+        // An earlier run only: the order of the list is the order of the
+        // dependencies, so there can be no cycle.
+        const json& from = list[i].at("warm_start_from");
+        const bool earlier = from.is_string() && std::any_of(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) {
+                               return r.name == from.get<std::string>();
+                             });
+        if (!earlier) fail(source, where + ".warm_start_from", "must name a run listed before this one");
+        run.warmStartFrom = from.get<std::string>();
+      }
       for (const StudySetting& st : run.settings) swept.insert(st.key);
       s.runs.push_back(run);
     }
@@ -297,6 +308,13 @@ Study readStudyText(const std::string& text, const std::string& source, const st
     swept.insert(s.bisection.key);
   }
   s.sweptKeys.assign(swept.begin(), swept.end());
+  if (j.contains("report")) {
+    s.report = parseRunComparisonReport(j.at("report").dump(), source);
+    if (s.kind == StudyKind::Runs)
+      for (const std::string* name : {&s.report->reference, &s.report->highlight})
+        if (!name->empty() && std::none_of(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) { return r.name == *name; }))
+          fail(source, name == &s.report->reference ? "report.reference" : "report.highlight", "names no run of the study: " + *name);
+  }
 
   // Every run known in advance, composed and read as a problem: a setting
   // problems do not have, or a value they refuse, is an error now.

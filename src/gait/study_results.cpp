@@ -1,5 +1,6 @@
 // A study's table (results.csv, results.json), its answer (ladder,
 // bisection) and its plot, from the replayed chains (study_runner.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -114,6 +115,20 @@ void writePlot(const Study& study, const std::string& dir, const std::vector<std
 }
 
 }  // namespace
+
+std::string writeStudyReport(const Study& study, const std::string& dir,
+                             const std::vector<std::vector<StudyStep>>& chains) {
+  if (!study.report) return "";
+  std::vector<std::pair<std::string, std::string>> runs;
+  for (const auto& chain : chains)
+    for (const StudyStep& step : chain)
+      if (step.outcome.finished()) runs.push_back({step.run.name, dir + "/runs/" + step.run.name});
+  const std::string& reference = study.report->reference.empty() && !runs.empty() ? runs.front().first : study.report->reference;
+  if (std::none_of(runs.begin(), runs.end(), [&](const auto& r) { return r.first == reference; }))
+    return "predgait study: no report: the reference run " + reference + " has not finished";
+  writeRunComparisonReport(*study.report, runs, dir);
+  return "predgait study: report in " + dir + "/" + study.report->basename + ".md";
+}
 
 std::string writeStudyResults(const Study& study, const std::string& dir,
                               const std::vector<std::vector<StudyStep>>& chains) {

@@ -1,5 +1,6 @@
 #include "predgait/gait/study_runner.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -9,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -141,6 +143,15 @@ StudyOutcome readRunOutcome(const std::string& folder) {
   return o;
 }
 
+// The outcome of the run named `name` if some chain has finished it (or
+// failed it: a crashed source is settled too), else nothing.
+std::optional<StudyOutcome> settledOutcome(const std::vector<std::vector<StudyStep>>& chains, const std::string& name) {
+  for (const auto& chain : chains)
+    for (const StudyStep& step : chain)
+      if (step.run.name == name && step.outcome.state != StudyOutcome::State::Interrupted) return step.outcome;
+  return std::nullopt;
+}
+
 std::vector<std::vector<StudyStep>> replayStudy(const Study& study, const std::string& dir) {
   std::vector<std::vector<StudyStep>> chains(static_cast<size_t>(study.chainCount()));
   for (int c = 0; c < study.chainCount(); ++c) {
@@ -266,11 +277,23 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
         done[ci] = true;
         continue;
       }
+      // A run warm-started from another chain's run waits for it; a source
+      // that ended without converging leaves it the problem's own guess.
+      bool coldFallback = false;
+      if (!st.next->warmStartFrom.empty() && study.kind == StudyKind::Runs) {
+        // (The source is listed earlier, so its chain starts first: no deadlock.)
+        const std::optional<StudyOutcome> source = settledOutcome(chains, st.next->warmStartFrom);
+        if (!source) continue;
+        coldFallback = !source->converged();
+        if (coldFallback)
+          say(st.next->name + ": " + st.next->warmStartFrom + " did not converge; starting from the problem's own guess");
+      }
       const std::string out = runFolder(dir, st.next->name);
       // Whatever an unfinished earlier attempt left (an interrupted
       // iterate) is redone; the results folder replaces it whole.
-      const std::string guess =
-          st.next->warmStartFrom.empty() ? "" : fs::absolute(runFolder(dir, st.next->warmStartFrom) + "/half_cycle.sto").string();
+      const std::string guess = st.next->warmStartFrom.empty() || coldFallback
+                                    ? ""
+                                    : fs::absolute(runFolder(dir, st.next->warmStartFrom) + "/half_cycle.sto").string();
       const std::string problem = dir + "/problems/" + st.next->name + ".json";
       writeFileAtomically(problem, composeRunProblem(study, *st.next, guess));
       const pid_t pid = launch(options.binary, problem, out, dir + "/logs/" + st.next->name + ".log");
@@ -322,7 +345,13 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
   }
   if (options.terminal) log << "\r\x1b[K";
   std::string answer;
-  if (!options.onlyChain) answer = writeStudyResults(study, dir, chains);
+  if (!options.onlyChain) {
+    answer = writeStudyResults(study, dir, chains);
+    if (!gStopSignal) {
+      const std::string report = writeStudyReport(study, dir, chains);
+      if (!report.empty()) log << report << "\n";
+    }
+  }
   log << "predgait study: " << solved << " runs solved now, " << earlier << " earlier"
       << (failed ? ", " + std::to_string(failed) + " FAILED" : std::string()) << "; "
       << (options.onlyChain ? "" : "results in " + dir + "/results.csv") << "\n";

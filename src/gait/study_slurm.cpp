@@ -71,6 +71,13 @@ std::string slurmArrayScript(const Study& study, const std::string& dir, const s
 
 int submitStudy(const Study& study, const std::string& dir, const std::string& binary, const SlurmOptions& options,
                 std::ostream& out) {
+  // Array tasks run side by side: a run that waits for another chain's run
+  // cannot be one of them.
+  for (const StudyRun& r : study.runs)
+    if (!r.warmStartFrom.empty())
+      throw Error(study.file + ": run " + r.name + " is warm-started from " + r.warmStartFrom +
+                  "; --slurm runs each run as an independent array task, so warm_start_from between runs needs the "
+                  "local runner (run the source first, then give its half_cycle.sto as initial_guess)");
   std::error_code ec;
   fs::create_directories(dir, ec);
   {
@@ -142,6 +149,8 @@ int collectStudy(const std::string& dir, std::ostream& out) {
     runs += static_cast<int>(chains[static_cast<size_t>(c)].size());
   }
   const std::string answer = writeStudyResults(study, dir, chains);
+  const std::string report = writeStudyReport(study, dir, chains);
+  if (!report.empty()) out << report << "\n";
   out << "predgait study: " << runs << " finished runs collected into " << dir << "/results.csv; " << complete
       << " of " << study.chainCount() << " chains complete\n";
   if (!answer.empty()) out << answer << "\n";

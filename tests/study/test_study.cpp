@@ -268,3 +268,40 @@ TEST(Study, InterruptedStudyStopsCleanlyAndRedoesTheInterruptedRun) {
   EXPECT_TRUE(replayStudy(s, out.string()).at(0).empty());
   fs::remove_all(d);
 }
+
+// Runs warm-started from another run wait for it and start from its
+// half_cycle.sto; the report compares the finished runs with the reference.
+TEST(Study, WarmStartFromAnotherRunAndTheComparisonReport) {
+  expectStudyError("\"runs\": [{\"name\": \"a\", \"warm_start_from\": \"b\"}, {\"name\": \"b\"}]",
+                   "\"runs[0].warm_start_from\">: must name a run listed before this one");
+  expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"reference\": \"z\"}",
+                   "\"report.reference\">: names no run of the study: z");
+  expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"peak_to_peek\": []}", "\"report.peak_to_peek\">: unknown key");
+  const fs::path d = scratch("warm");
+  const fs::path f = writeStudy(
+      d, "\"set\": {\"ipopt.max_iter\": 1000}, \"runs\": [{\"name\": \"base\"}, {\"name\": \"faster\", \"warm_start_from\": \"base\", \"set\": {\"speed\": 1.25}},"
+         " {\"name\": \"slower\", \"warm_start_from\": \"base\", \"set\": {\"speed\": 1.15}}],"
+         " \"report\": {\"reference\": \"base\", \"highlight\": \"faster\", \"basename\": \"cmp\", \"samples\": 40,"
+         " \"peak_to_peak\": [\"hip_flexion_r\"], \"phase_lags\": [{\"label\": \"knee vs hip\", \"a\": \"hip_flexion_r\","
+         " \"b\": \"-knee_angle_r\"}], \"rmsd_excluded\": [\"pelvis_tx\"], \"momentum_axes\": [\"z\"]}");
+  const fs::path out = d / "out";
+  CliProcess p({"study", f.string(), "--out", out.string(), "--jobs", "2"}, d / "log");
+  ASSERT_EQ(p.wait(), 0) << p.err();
+  for (const char* run : {"faster", "slower"}) {
+    const std::string problem = slurp(out / "problems" / (std::string(run) + ".json"));
+    EXPECT_NE(problem.find((out / "runs" / "base" / "half_cycle.sto").string()), std::string::npos) << problem;
+  }
+  EXPECT_EQ(slurp(out / "problems" / "base.json").find("half_cycle.sto"), std::string::npos);
+  EXPECT_NE(p.err().find("report in"), std::string::npos) << p.err();
+  const std::string md = slurp(out / "cmp.md");
+  EXPECT_NE(md.find("| base |"), std::string::npos) << md;
+  EXPECT_LT(md.find("| base |"), md.find("| faster |")) << "the reference is the first row";
+  for (const char* file : {"cmp.json", "cmp_axial_angles.svg", "cmp_phase_lags.svg", "cmp_effort.svg", "cmp_pc1_H_Z.svg",
+                           "cmp_angular_momentum.svg", "cmp_rmsd.svg"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  // --slurm refuses a study whose runs wait for one another.
+  CliProcess s({"study", f.string(), "--out", (d / "slurm").string(), "--slurm", "--dry-run"}, d / "slurm.log");
+  EXPECT_EQ(s.wait(), 1);
+  EXPECT_NE(s.err().find("warm_start_from between runs needs the local runner"), std::string::npos) << s.err();
+  fs::remove_all(d);
+}

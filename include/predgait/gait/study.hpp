@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "predgait/gait/run_comparison.hpp"
+
 namespace predgait::gait {
 
 /// One problem-file key set to a value: `key` is a dotted path into the
@@ -28,7 +30,10 @@ struct StudySetting {
 
 /// A run to solve: its name (its folder DIR/runs/NAME), the settings it
 /// changes in the base problem, and the run whose half_cycle.sto
-/// warm-starts it (empty: the problem's own initial guess).
+/// warm-starts it (empty: the problem's own initial guess). In a `runs`
+/// study the source may be another chain's run (`warm_start_from`): the run
+/// waits for it, and starts from the problem's own guess if the source did
+/// not converge.
 struct StudyRun {
   std::string name;
   std::vector<StudySetting> settings;
@@ -84,6 +89,10 @@ struct Study {
     bool smallest = true;  ///< the smallest converging value (else the largest)
     int steps() const;     ///< grid points above lower: ceil((upper - lower) / resolution)
   } bisection;
+
+  /// "report": the comparison of the finished runs written into DIR when the
+  /// study ends (and by --collect); docs/analysis.md.
+  std::optional<RunComparisonReport> report;
 
   /// The study as one canonical JSON text (the base problem inline): written
   /// to DIR/study.json, compared on resume, read by Slurm tasks and --collect.

@@ -51,6 +51,12 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
 std::string writeStudyResults(const Study& study, const std::string& dir,
                               const std::vector<std::vector<StudyStep>>& chains);
 
+/// The study's comparison report (Study::report) over its finished runs,
+/// into DIR; returns a line saying where it is, or why it was not written
+/// (no report asked for: empty). A report needs its reference run finished.
+std::string writeStudyReport(const Study& study, const std::string& dir,
+                             const std::vector<std::vector<StudyStep>>& chains);
+
 /// Reads DIR/study.json (a study folder's own copy of its study).
 Study readStudyFolder(const std::string& dir);
 
