@@ -1,6 +1,7 @@
 // predgait info MODEL [--json] [--ignore NAME ...]: what a model holds, to
 // check a model file before solving with it; for a model imported from
 // OpenSim also what was left out of it.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -110,12 +111,14 @@ nlohmann::json toJson(const Model& model) {
 void printText(const Model& model, std::ostream& os) {
   os << "model " << model.name() << " (" << model.spec().file << ")\n";
   os << model.numCoordinates() << " coordinates:\n";
-  os << "  " << std::left << std::setw(24) << "name" << std::setw(12) << "kind" << std::setw(22) << "range"
+  int width = 24;  // wide enough for the longest name and a blank
+  for (const Coordinate& c : model.coordinates()) width = std::max(width, static_cast<int>(c.name.size()) + 2);
+  os << "  " << std::left << std::setw(width) << "name" << std::setw(12) << "kind" << std::setw(22) << "range"
      << std::setw(10) << "default" << "mirror\n";
   for (const Coordinate& c : model.coordinates()) {
     std::ostringstream range;
     range << std::setprecision(4) << "[" << c.lower << ", " << c.upper << "]";
-    os << "  " << std::setw(24) << c.name << std::setw(12) << kindName(c.kind) << std::setw(22) << range.str()
+    os << "  " << std::setw(width) << c.name << std::setw(12) << kindName(c.kind) << std::setw(22) << range.str()
        << std::setw(10) << std::setprecision(4) << c.defaultValue << (c.mirrorSign > 0 ? "+" : "-")
        << model.coordinate(c.mirror).name << (c.floatingBase ? "  (floating base)" : "") << "\n";
     for (const std::string& axis : coupledAxes(model, model.findCoordinate(c.name)))

@@ -132,15 +132,21 @@ Eigen::VectorXd GaitProblem::standingPosture() const {
 
 double GaitProblem::computeHipHeight() const {
   // The highest hip-like point: the origin of the first node below the
-  // floating base, standing, above the ground plane.
+  // floating base on a path to a contact sphere (a leg: a back or tail
+  // joint also hangs from the base), standing, above the ground plane.
   multibody::TreeData data(model().tree());
   multibody::forwardKinematics(model().tree(), data, standingPosture());
   double h = 0.0;
   const auto& tree = model().tree();
   auto isBase = [&](int node) { return model().coordinate(tree.nodeCoordinate(node)).floatingBase; };
+  std::vector<bool> leadsToContact(tree.size(), model().spec().contacts.empty());
+  for (const ContactSpec& c : model().spec().contacts)
+    for (int node = model().body(model().findBody(c.link)).node; node >= 0; node = tree.node(node).parent)
+      leadsToContact[node] = true;
   for (int i = 0; i < tree.size(); ++i) {
     const int p = tree.node(i).parent;
-    if (p >= 0 && isBase(p) && !isBase(i)) h = std::max(h, data.position[i].y() - model().spec().groundPlane.height);
+    if (p >= 0 && isBase(p) && !isBase(i) && leadsToContact[i])
+      h = std::max(h, data.position[i].y() - model().spec().groundPlane.height);
   }
   if (!(h > 0.0))
     throw Error("gait problem: model " + model().name() +
