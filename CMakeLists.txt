@@ -131,7 +131,7 @@ if(TARGET predgait_gait)
 endif()
 add_library(predgait_support STATIC ${support_sources})
 target_include_directories(predgait_support PUBLIC ${PROJECT_SOURCE_DIR}/support)
-target_link_libraries(predgait_support PUBLIC predgait)
+target_link_libraries(predgait_support PUBLIC predgait PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(predgait_support PRIVATE PREDGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(predgait_support PRIVATE -Wall -Wextra)
 

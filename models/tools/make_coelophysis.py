@@ -821,6 +821,54 @@ def urdf():
     return "\n".join(out) + "\n"
 
 
+# ----------------------------------------------------------------- model variants (model-edit files)
+VARIANT_DIR = os.path.join(ROOT, "models", "coelophysis", "variants")
+ALT_PROXIMAL_VERTEBRA = 5  # the alternative proximal tail joint: between caudals 4 and 5 [SA]
+
+
+def alternative_distal_vertebra():
+    """Halfway between the alternative proximal joint and the tail tip [SA]: the vertebra whose cranial end
+    is nearest."""
+    starts = caudal_starts()
+    mid = 0.5 * (starts[ALT_PROXIMAL_VERTEBRA - 1] + L_TAIL)
+    return min(range(ALT_PROXIMAL_VERTEBRA, N_CAUDALS), key=lambda i: abs(starts[i] - mid)) + 1
+
+
+def fixed_joint_before(k):
+    return "caudal_%02d_%02d" % (k - 1, k)
+
+
+def variants():
+    """{file name: content} of the sensitivity-run variants of [SA], as model edits (docs/model-edits.md)."""
+    com = lambda sign, word: {
+        "name": "%s-com" % word,
+        "description": "Trunk and thorax COMs shifted %sly by 50 %% of their distance from the segment origin (hip "
+                       "centre for the trunk, back joint for the thorax): Bishop et al. 2021's %s COM "
+                       "sensitivity run" % (word, word),
+        "model_edits": [{"edit": "shift_center_of_mass", "links": ["trunk", "thorax"], "fraction": 0.5 * sign,
+                         "direction": [1, 0, 0]}]}
+    k_d = alternative_distal_vertebra()
+    tail = {
+        "name": "distal-tail-joints",
+        "description": "Bishop et al. 2021's alternative tail joints: the proximal tail joint between caudal "
+                       "vertebrae 4 and 5 (caudals 1-4 join the trunk), the distal joint halfway between it and "
+                       "the tip (before caudal %d)" % k_d,
+        "model_edits": [{"edit": "move_joint_axes", "from": "tail_distal", "to": fixed_joint_before(k_d)},
+                        {"edit": "move_joint_axes", "from": "tail_proximal",
+                         "to": fixed_joint_before(ALT_PROXIMAL_VERTEBRA)}]}
+    return {"cranial_com.json": com(1, "cranial"), "caudal_com.json": com(-1, "caudal"),
+            "distal_tail_joints.json": tail}
+
+
+def write_variants():
+    import json
+    os.makedirs(VARIANT_DIR, exist_ok=True)
+    for name, content in variants().items():
+        with open(os.path.join(VARIANT_DIR, name), "w") as out:
+            out.write(json.dumps(content, indent=2) + "\n")
+        print("wrote", os.path.relpath(os.path.join(VARIANT_DIR, name), ROOT))
+
+
 def main(argv):
     if "--report" in argv:
         print_report()
@@ -829,6 +877,7 @@ def main(argv):
     with open(URDF_PATH, "w") as out:
         out.write(urdf())
     print("wrote", os.path.relpath(URDF_PATH, ROOT))
+    write_variants()
     return 0
 
 

@@ -1,5 +1,6 @@
 #include "predgait/gait/gait_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -45,6 +46,36 @@ double phaseLagDegrees(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   double fraction = static_cast<double>(best) / n;
   if (fraction > 0.5) fraction -= 1.0;
   return 360.0 * fraction;
+}
+
+double midStanceTime(const Eigen::VectorXd& time, const std::vector<bool>& inStance) {
+  const int n = static_cast<int>(time.size()) - 1;  // rows of one cycle; row n is row 0 a cycle later
+  if (n < 1 || static_cast<int>(inStance.size()) != n + 1)
+    throw Error("midStanceTime: need one stance flag per row and at least two rows");
+  const double period = time[n] - time[0];
+  int start = -1;  // a row that begins a run (its predecessor not in stance)
+  for (int r = 0; r < n && start < 0; ++r)
+    if (inStance[r] && !inStance[(r + n - 1) % n]) start = r;
+  if (start < 0) return std::count(inStance.begin(), inStance.end() - 1, true) == n ? time[0] + 0.5 * period
+                                                                                      : std::nan("");
+  double bestLength = -1.0, bestMid = 0.0;
+  for (int i = 0; i < n;) {
+    const int r = (start + i) % n;
+    if (!inStance[r]) {
+      ++i;
+      continue;
+    }
+    int length = 0;
+    while (i + length < n && inStance[(start + i + length) % n]) ++length;
+    const int last = (r + length - 1) % n;
+    const double t0 = time[r], t1 = time[last] + (last < r ? period : 0.0);
+    if (t1 - t0 > bestLength) {
+      bestLength = t1 - t0;
+      bestMid = 0.5 * (t0 + t1);
+    }
+    i += length;
+  }
+  return bestMid >= time[0] + period ? bestMid - period : bestMid;
 }
 
 }  // namespace predgait::gait

@@ -104,6 +104,21 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
     }
     writeFileAtomically(folder + "/joint_angles.svg", svg::renderLinePlots(panels, 4, 300, 220, model.name() + " coordinates"));
   }
+  // Axial coordinates (unsided, not the floating base: neck, back, tail) in
+  // one plot, degrees.
+  {
+    svg::LinePlot p;
+    p.title = model.name() + " axial joint angles";
+    p.xLabel = "% gait cycle";
+    p.yLabel = "degrees";
+    for (int j = 0; j < model.numCoordinates(); ++j) {
+      const Coordinate& c = model.coordinate(j);
+      if (c.floatingBase || c.mirror != j || c.kind != AxisKind::Rotation) continue;
+      p.series.push_back({c.name, pc, s.coordinates.values.col(j) * 57.29577951308232, "", false});
+    }
+    if (!p.series.empty())
+      writeFileAtomically(folder + "/axial_angles.svg", svg::renderLinePlots({p}, 1, 720, 420));
+  }
   // Muscle activations, heat map over the cycle.
   if (s.activations.values.cols() > 0) {
     svg::HeatMap h;
@@ -203,12 +218,20 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   j["stance_duration"] = m.stanceDuration;
   j["duty_factor"] = m.dutyFactor;
   j["step_width"] = m.stepWidth;
+  j["step_width_hip_heights"] = m.stepWidthHipHeights;
   j["peak_vertical_grf_bw"] = m.peakVerticalGrfBw;
   j["hip_height"] = m.hipHeight;
   j["froude"] = m.froude;
   j["alexander_stride_length"] = m.alexanderStrideLength;
   j["mechanical_cost_of_transport"] = m.mechanicalCostOfTransport;
   j["percent_congruity"] = m.percentCongruity;
+  j["alexander_stride_ratio"] = m.alexanderStrideLength > 0.0 ? m.strideLength / m.alexanderStrideLength : 0.0;
+  if (m.mtpMotorMidstance) {
+    j["mtp_motor_share_midstance"] = m.mtpMotorMidstance->share;
+    j["mtp_midstance"] = {{"time", m.mtpMotorMidstance->time},
+                          {"external_moment", m.mtpMotorMidstance->externalMoment},
+                          {"motor_torque", m.mtpMotorMidstance->motorTorque}};
+  }
   return j.dump(2) + "\n";
 }
 

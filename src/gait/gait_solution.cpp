@@ -133,6 +133,20 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
   const double weight = model.totalMass() * model.spec().gravity.norm();
   const double height = model.spec().groundPlane.height;
   Eigen::VectorXd actuatorPower(rows), kineticRate(rows), potentialRate(rows), rightFy(rows);
+  // The MTP reserve criterion: a motor on the right MTP, and the right
+  // foot's contacts distal to that joint.
+  const int mtp = model.findCoordinate("mtp_angle_r");
+  int mtpMotor = -1;
+  for (int q = 0; q < k && mtp >= 0; ++q)
+    if (dyn.motors()[q].coordinate == mtp) mtpMotor = q;
+  std::vector<int> mtpContacts;
+  if (mtpMotor >= 0) {
+    const int joint = model.tree().coordinateNode(mtp);
+    for (int c = 0; c < nc; ++c)
+      for (int node = dyn.contacts()[c].center.node; node >= 0; node = model.tree().node(node).parent)
+        if (node == joint) mtpContacts.push_back(c);
+  }
+  Eigen::VectorXd mtpExternal = Eigen::VectorXd::Zero(rows);
 
   for (int r = 0; r < rows; ++r) {
     Eigen::VectorXd xr = X.row(r).transpose(), ur = U.row(r).transpose();
@@ -225,6 +239,13 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
       H += Hi;
     }
     s.angularMomentum.values.block<1, 3>(r, 0) = H.transpose();
+    if (mtpMotor >= 0) {
+      // Moment of the contact forces about the MTP axis, through its centre.
+      const int joint = model.tree().coordinateNode(mtp);
+      const Eigen::Vector3d axis = kin.rotation[joint] * model.tree().node(joint).axis;
+      for (const int c : mtpContacts)
+        mtpExternal[r] += ((d.contact[c].point - kin.position[joint]).cross(d.contact[c].force)).dot(axis);
+    }
 
     // Energy rates of the COM: M a_com = sum of ground forces + M g.
     const Eigen::Vector3d g = model.spec().gravity;
@@ -271,7 +292,24 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
       wl += 1.0;
     }
   }
-  mt.stepWidth = (wr > 0 && wl > 0) ? std::abs(zr / wr - zl / wl) : 0.0;
+  mt.stepWidth = (wr > 0 && wl > 0) ? zr / wr - zl / wl : 0.0;
+  mt.stepWidthHipHeights = mt.stepWidth / mt.hipHeight;
+  if (mtpMotor >= 0) {
+    std::vector<bool> stance(rows);
+    for (int r = 0; r < rows; ++r) stance[r] = inStance[r] > 0.5;
+    const double tm = midStanceTime(time, stance);
+    if (std::isfinite(tm)) {
+      int nearest = 0;
+      for (int r = 1; r < rows; ++r)
+        if (std::abs(time[r] - tm) < std::abs(time[nearest] - tm)) nearest = r;
+      GaitMetrics::MotorShare share;
+      share.time = time[nearest];
+      share.externalMoment = mtpExternal[nearest];
+      share.motorTorque = s.motorTorques.values(nearest, mtpMotor);
+      share.share = -share.motorTorque / share.externalMoment;
+      mt.mtpMotorMidstance = share;
+    }
+  }
   mt.mechanicalCostOfTransport = integrate(time, actuatorPower) / (weight * mt.strideLength);
   mt.percentCongruity = percentCongruity(time, kineticRate, potentialRate);
   return s;

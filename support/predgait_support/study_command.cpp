@@ -1,15 +1,47 @@
 #include "predgait_support/study_command.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/thread_pool.hpp"
+#include "predgait/gait/model_variant.hpp"
+#include "predgait/model/model_locator.hpp"
 
 namespace predgait::gait {
 
 namespace {
+
+// A model-variant file's edits go first, before the problem's own (the
+// problem file's order, docs/model-edits.md).
+void applyModelVariant(GaitStudy& study, const std::string& file) {
+  ModelVariant v = readModelVariantFile(file);
+  study.modelEdits.insert(study.modelEdits.begin(), v.edits.begin(), v.edits.end());
+  study.modelVariant = v.name;
+}
+
+// The variants a shipped folder offers, by name ("cranial-com, ...").
+std::string variantNames(const std::string& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(findModelFile(folder), ec))
+    if (e.path().extension() == ".json") {
+      std::string n = e.path().stem().string();
+      std::replace(n.begin(), n.end(), '_', '-');
+      names.push_back(n);
+    }
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 std::string usage(const StudyCommand& c) {
   std::ostringstream os;
@@ -27,6 +59,8 @@ std::string usage(const StudyCommand& c) {
      << "  --max-iter N            Ipopt iteration limit (default 10000)\n"
      << "  --tol X                 Ipopt tolerance (default 1e-4)\n"
      << "  --ipopt NAME=VALUE      any Ipopt option (repeatable)\n"
+     << (c.variantFolder.empty() ? "" : "  --variant NAME          a model variant of " + c.variantFolder + " (" +
+                                            variantNames(c.variantFolder) + ")\n")
      << "  --overwrite             replace a converged result in DIR even with a non-converged one\n"
      << "                          (without it such a result goes to DIR.unconverged)\n"
      << "  --quiet                 no progress lines\n"
@@ -101,6 +135,8 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         const size_t eq = nv.find('=');
         if (eq == std::string::npos || eq == 0) throw Error("--ipopt: expected NAME=VALUE, got '" + nv + "'");
         c.study.ipoptOptions.push_back({nv.substr(0, eq), nv.substr(eq + 1)});
+      } else if (a == "--variant" && !c.variantFolder.empty()) {
+        applyModelVariant(c.study, modelVariantFile(c.variantFolder, value()));
       } else if (a == "--overwrite") {
         results.overwrite = true;
       } else if (a == "--quiet") {
@@ -136,6 +172,117 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
     std::cerr << c.program << ": " << e.what() << "\n";
     return 1;
   }
+}
+
+std::string modelVariantFile(const std::string& folder, const std::string& name) {
+  std::string stem = name;
+  std::replace(stem.begin(), stem.end(), '-', '_');
+  const std::string path = findModelFile(folder) + "/" + stem + ".json";
+  if (stem.empty() || stem.find('/') != std::string::npos || !std::filesystem::is_regular_file(path))
+    throw Error("--variant: unknown variant '" + name + "' (" + folder + " has: " + variantNames(folder) + ")");
+  return path;
+}
+
+namespace {
+
+const char* kMaxSpeedHelp =
+    "  --out DIR       output folder (default %s)\n"
+    "  --start V       first speed, m/s (default %g; --speed is the same)\n"
+    "  --step V        speed increment, m/s (default %g)\n"
+    "  --limit V       stop here even if still converging, m/s (default %g)\n"
+    "  --intervals N   mesh intervals of the half cycle (default %d)\n"
+    "  --max-iter N    Ipopt iterations allowed per speed (default 10000, the framework's)\n"
+    "  --threads N     evaluation threads (default: one per core)\n"
+    "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n"
+    "  --quiet         no progress lines\n";
+
+std::string maxSpeedUsage(const MaxSpeedCommand& c) {
+  char text[2048];
+  std::snprintf(text, sizeof text, kMaxSpeedHelp, c.defaultOut.c_str(), c.study.problem.targetSpeed, c.step, c.limit,
+                c.study.meshIntervals);
+  std::string out = "usage: " + c.program + " [options]\n\nThe maximum-speed search of Bishop et al. 2021 (they found " +
+                    c.reference + "): the target speed rises by --step per solve, each warm-started from the\n"
+                    "last converged speed, until a speed does not converge" +
+                    (c.stopReason ? " or fails the model's criterion" : "") + ".\n\noptions:\n" + text;
+  if (!c.variantFolder.empty())
+    out += "  --variant NAME  a model variant of " + c.variantFolder + " (" + variantNames(c.variantFolder) + ")\n";
+  return out;
+}
+
+}  // namespace
+
+int runMaxSpeedCommand(MaxSpeedCommand c, int argc, char** argv) {
+  std::string out = c.defaultOut;
+  std::string lastGuess = c.study.initialGuess;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw Error(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--help" || a == "-h") {
+        std::cout << maxSpeedUsage(c);
+        return 0;
+      } else if (a == "--out") out = value();
+      else if (a == "--start" || a == "--speed") c.study.problem.targetSpeed = parseNumber(a, value());
+      else if (a == "--step") c.step = parseNumber(a, value());
+      else if (a == "--limit") c.limit = parseNumber(a, value());
+      else if (a == "--intervals") c.study.meshIntervals = parseWholeNumber(a, value());
+      else if (a == "--max-iter") c.study.ipoptOptions.push_back({"max_iter", std::to_string(parseWholeNumber(a, value()))});
+      else if (a == "--threads") c.study.threads = parseWholeNumber(a, value());
+      else if (a == "--guess") lastGuess = value();
+      else if (a == "--variant" && !c.variantFolder.empty())
+        applyModelVariant(c.study, modelVariantFile(c.variantFolder, value()));
+      else if (a == "--quiet") c.study.progressInterval = 0;
+      else throw Error("unknown option " + a);
+    }
+    if (!(c.study.problem.targetSpeed > 0.0) || !(c.step > 0.0)) throw Error("--start and --step must be positive");
+    if (c.study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
+    if (c.study.threads < 0 || c.study.threads > ThreadPool::kMaxThreads)
+      throw Error("--threads: 0 (one per core) to " + std::to_string(ThreadPool::kMaxThreads));
+  } catch (const std::exception& e) {
+    std::cerr << c.program << ": " << e.what() << "\n" << maxSpeedUsage(c);
+    return 2;
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  double maxSpeed = 0.0;
+  const double start = c.study.problem.targetSpeed;
+  auto report = [&]() {
+    writeFileAtomically(out + "/max_speed.json", nlohmann::json({{"max_speed", maxSpeed}, {"steps", steps}}).dump(2) + "\n");
+  };
+  try {
+    std::filesystem::create_directories(out);
+    for (int k = 0;; ++k) {
+      const double v = start + k * c.step;
+      if (v > c.limit + 1e-9) break;
+      char name[32];
+      std::snprintf(name, sizeof name, "speed_%.2f", v);
+      c.study.problem.targetSpeed = v;
+      c.study.initialGuess = lastGuess;
+      std::cerr << c.program << ": " << v << " m/s (" << (lastGuess.empty() ? "cold start" : "warm start") << ")\n";
+      const GaitSolution s = runGaitStudy(c.study, out + "/" + name, std::cerr);
+      const std::string stop = !s.solve.converged ? "did not converge" : c.stopReason ? c.stopReason(s) : "";
+      nlohmann::json step = {{"speed", v}, {"converged", s.solve.converged}, {"status", s.solve.status},
+                             {"iterations", s.solve.iterations}, {"solve_time_s", s.solve.solveSeconds},
+                             {"duty_factor", s.metrics.dutyFactor}, {"stride_length", s.metrics.strideLength},
+                             {"peak_vertical_grf_bw", s.metrics.peakVerticalGrfBw}};
+      if (s.metrics.mtpMotorMidstance) step["mtp_motor_share_midstance"] = s.metrics.mtpMotorMidstance->share;
+      if (!stop.empty()) step["stop_reason"] = stop;
+      steps.push_back(step);
+      if (!stop.empty()) break;
+      maxSpeed = v;
+      lastGuess = out + "/" + name + "/half_cycle.sto";
+      report();
+    }
+    report();
+  } catch (const Error& e) {
+    std::cerr << c.program << ": " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << c.program << ": maximum speed " << maxSpeed << " m/s (" << c.reference << "); steps in " << out
+            << "/max_speed.json\n";
+  return maxSpeed > 0.0 ? 0 : 1;
 }
 
 }  // namespace predgait::gait

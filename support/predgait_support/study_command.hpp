@@ -3,6 +3,7 @@
 // standard options on top of a study's defaults, then the solve, the
 // outputs and a short report. Returns the process exit code: 0 converged,
 // 1 did not converge or failed, 2 bad usage.
+#include <functional>
 #include <string>
 
 #include "predgait/gait/gait_study.hpp"
@@ -14,12 +15,44 @@ struct StudyCommand {
   std::string description;  ///< one paragraph for --help
   std::string defaultOut;   ///< output folder unless --out is given
   GaitStudy study;          ///< defaults the options override
+  /// A shipped folder of model-variant files (e.g. "coelophysis/variants"):
+  /// `--variant NAME` applies NAME.json from it ('-' in NAME read as '_').
+  /// Empty: no --variant option.
+  std::string variantFolder;
 };
 
 /// Options: --out DIR, --speed V, --intervals N, --scheme radau3|trapezoidal,
 /// --muscle-model hill|simple, --guess FILE, --threads N, --max-iter N,
-/// --tol X, --ipopt NAME=VALUE (repeatable), --quiet, --help.
+/// --tol X, --ipopt NAME=VALUE (repeatable), --variant NAME (with a
+/// variantFolder), --quiet, --help.
 int runStudyCommand(StudyCommand command, int argc, char** argv);
+
+/// The seed study's maximum-speed search: from a start speed, +step per
+/// solve, each warm-started from the last converged speed, until a speed
+/// does not converge or `stopReason` names a reason to stop (it sees each
+/// converged solution); the maximum is the last speed that passed. Each
+/// speed's outputs go to OUT/speed_<v>/ and OUT/max_speed.json lists every
+/// step (speed, converged, status, iterations, solve time, duty factor,
+/// stride length, peak vertical GRF, the MTP motor share where the model
+/// has one, the stop reason) and the maximum.
+struct MaxSpeedCommand {
+  std::string program, defaultOut;
+  std::string reference;  ///< what the report compares with ("seed study: 3.4 m/s")
+  GaitStudy study;        ///< targetSpeed is the start speed
+  double step = 0.05, limit = 8.0;
+  std::function<std::string(const GaitSolution&)> stopReason;
+  std::string variantFolder;  ///< as StudyCommand's
+};
+
+/// Options: --out DIR, --start V (or --speed V), --step V, --limit V,
+/// --intervals N, --max-iter N, --threads N, --guess FILE, --variant NAME,
+/// --quiet, --help. Exit 0 if some speed converged, 1 if none, 2 bad usage.
+int runMaxSpeedCommand(MaxSpeedCommand command, int argc, char** argv);
+
+/// The edits of model-variant file NAME.json in `folder` (a shipped models
+/// folder), '-' in NAME read as '_'; predgait::Error naming the variant and
+/// the files there if there is none.
+std::string modelVariantFile(const std::string& folder, const std::string& name);
 
 /// A command-line option's number: the whole text, finite, else
 /// predgait::Error naming the option ("--speed: '1.5x' is not a number").

@@ -1,0 +1,30 @@
+// coelophysis_run: Coelophysis bauri running at 5.7 m/s (the speed of
+// Bishop et al. 2021's tail tests) from a cold start: the problem of
+// models/coelophysis/coelophysis_run.json (simple MTU model, k_MTU 2, F_max
+// 2.15 body weights; effort, and the head and feet kept near the midline),
+// on 50 mesh intervals of the half cycle; --variant applies one of the
+// study's sensitivity variants (models/coelophysis/variants/).
+#include <iostream>
+
+#include "predgait/core/error.hpp"
+#include "predgait/gait/gait_study.hpp"
+#include "predgait/model/model_locator.hpp"
+#include "predgait_support/study_command.hpp"
+
+int main(int argc, char** argv) {
+  predgait::gait::StudyCommand c;
+  c.program = "coelophysis_run";
+  c.description =
+      "Predictive running of the Coelophysis model at 5.7 m/s from a cold start (no motion data):\n"
+      "33 simple MTUs per leg, torque motors on the neck, back and tail and an MTP reserve, half gait\n"
+      "cycle with left-right symmetry, effort per distance plus the head and feet midline terms.";
+  c.defaultOut = "results/coelophysis_run";
+  c.variantFolder = "coelophysis/variants";
+  try {
+    c.study = predgait::gait::readGaitStudyFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
+  } catch (const predgait::Error& e) {
+    std::cerr << c.program << ": " << e.what() << "\n";
+    return 1;
+  }
+  return predgait::gait::runStudyCommand(c, argc, argv);
+}
