@@ -30,9 +30,10 @@ import random
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import make_tinamou as T  # noqa: E402  (the source the isometric scaling starts from)
+import make_tinamou as T  # noqa: E402
+import skeleton  # noqa: E402  (the source the isometric scaling starts from)
 from make_tinamou import inertia_attrs, md_table, sided_inertia  # noqa: E402
-from vec3 import IDENTITY, add, f, matmul, matvec, mirror, mirror_axis, norm, rot, rpy_matrix, scale, sub, v3  # noqa: E402
+from vec3 import add, f, matmul, matvec, mirror, mirror_axis, rot, scale, sub, v3  # noqa: E402
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 URDF_PATH = os.path.join(ROOT, "models", "coelophysis", "coelophysis.urdf")
@@ -448,24 +449,10 @@ def coordinate_range(c):
 
 
 def link_poses(q):
-    poses = {"ground": (IDENTITY, (0.0, 0.0, 0.0))}
-    for link, parent, _, xyz, rpy, axes in all_joints():
-        R, p = poses[parent]
-        p = add(p, matvec(R, xyz))
-        R = matmul(R, rpy_matrix(*rpy))
-        for kind, axis, c in axes:
-            val = q.get(c, 0.0)
-            if kind == "translation":
-                p = add(p, matvec(R, scale(axis, val)))
-            else:
-                R = matmul(R, rot(axis, val))
-        poses[link] = (R, p)
-    return poses
+    return skeleton.link_poses(all_joints(), q)
 
 
-def to_ground(poses, link, point):
-    R, p = poses[link]
-    return add(p, matvec(R, point))
+to_ground = skeleton.to_ground
 
 
 def standing_height():
@@ -571,32 +558,11 @@ def whole_body_com(q):
 
 # ----------------------------------------------------------------- muscles (parameters, geometry)
 def spanned(path):
-    parent = {j[0]: (j[1], [a[2] for a in j[5]]) for j in all_joints()}
-
-    def chain(link):
-        out = [link]
-        while link in parent:
-            link = parent[link][0]
-            out.append(link)
-        return out
-
-    coords = []
-    links = [l for l, _ in path]
-    for a, b in zip(links, links[1:]):
-        ca, cb = chain(a), chain(b)
-        common = next(x for x in ca if x in cb)
-        for x in ca[:ca.index(common)] + cb[:cb.index(common)]:
-            for c in parent[x][1]:
-                if c not in coords:
-                    coords.append(c)
-    order = coordinate_names()
-    return sorted(coords, key=order.index)
+    return skeleton.spanned(all_joints(), [l for l, _ in path])
 
 
 def mtu_length(path, q):
-    poses = link_poses(q)
-    pts = [to_ground(poses, l, p) for l, p in path]
-    return sum(norm(sub(b, a)) for a, b in zip(pts, pts[1:]))
+    return skeleton.path_length(all_joints(), path, q)
 
 
 def mid_range(coords):
@@ -604,13 +570,7 @@ def mid_range(coords):
 
 
 def moment_arms(path, q, coords, h=1e-6):
-    out = {}
-    for c in coords:
-        qp, qm = dict(q), dict(q)
-        qp[c] = q.get(c, 0.0) + h
-        qm[c] = q.get(c, 0.0) - h
-        out[c] = -(mtu_length(path, qp) - mtu_length(path, qm)) / (2 * h)
-    return out
+    return skeleton.moment_arms(all_joints(), path, q, coords, h)
 
 
 class Mtu:

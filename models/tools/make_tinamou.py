@@ -335,7 +335,8 @@ SIDES = ("r", "l")
 # ----------------------------------------------------------------- small vector algebra
 
 
-from vec3 import (IDENTITY, add, f, matmul, matvec, mirror, mirror_axis, norm, rot, rpy_matrix, scale,  # noqa: E402
+import skeleton  # noqa: E402
+from vec3 import (add, f, matvec, mirror, mirror_axis, rot, scale,  # noqa: E402
                   sub, transpose, v3)
 
 
@@ -401,24 +402,10 @@ def kind_of(coord):
 
 def link_poses(q):
     """Link frames in ground, {link: (R, p)}, for a coordinate dict q (missing coordinates 0)."""
-    poses = {"ground": (IDENTITY, (0.0, 0.0, 0.0))}
-    for link, parent, _, xyz, rpy, axes in all_joints():
-        R, p = poses[parent]
-        p = add(p, matvec(R, xyz))
-        R = matmul(R, rpy_matrix(*rpy))
-        for kind, axis, c in axes:
-            val = q.get(c, 0.0)
-            if kind == "translation":
-                p = add(p, matvec(R, scale(axis, val)))
-            else:
-                R = matmul(R, rot(axis, val))
-        poses[link] = (R, p)
-    return poses
+    return skeleton.link_poses(all_joints(), q)
 
 
-def to_ground(poses, link, point):
-    R, p = poses[link]
-    return add(p, matvec(R, point))
+to_ground = skeleton.to_ground
 
 
 # ----------------------------------------------------------------- segments
@@ -518,32 +505,11 @@ def muscle_points(entry, side):
 
 def spanned(entry, side="r"):
     """Coordinates between the path's links (the tree path between consecutive points' links)."""
-    parent = {j[0]: (j[1], [a[2] for a in j[5]]) for j in all_joints()}
-
-    def chain(link):
-        out = [link]
-        while link in parent:
-            link = parent[link][0]
-            out.append(link)
-        return out
-
-    coords = []
-    links = [l for l, _ in muscle_points(entry, side)]
-    for a, b in zip(links, links[1:]):
-        ca, cb = chain(a), chain(b)
-        common = next(x for x in ca if x in cb)
-        for x in ca[:ca.index(common)] + cb[:cb.index(common)]:
-            for c in parent[x][1]:
-                if c not in coords:
-                    coords.append(c)
-    order = coordinate_names()
-    return sorted(coords, key=order.index)
+    return skeleton.spanned(all_joints(), [l for l, _ in muscle_points(entry, side)])
 
 
 def mtu_length(entry, side, q):
-    poses = link_poses(q)
-    pts = [to_ground(poses, l, p) for l, p in muscle_points(entry, side)]
-    return sum(norm(sub(b, a)) for a, b in zip(pts, pts[1:]))
+    return skeleton.path_length(all_joints(), muscle_points(entry, side), q)
 
 
 def mid_range(coords):
@@ -551,13 +517,7 @@ def mid_range(coords):
 
 
 def moment_arms(entry, side, q, coords, h=1e-6):
-    out = {}
-    for c in coords:
-        qp, qm = dict(q), dict(q)
-        qp[c] = q.get(c, 0.0) + h
-        qm[c] = q.get(c, 0.0) - h
-        out[c] = -(mtu_length(entry, side, qp) - mtu_length(entry, side, qm)) / (2 * h)
-    return out
+    return skeleton.moment_arms(all_joints(), muscle_points(entry, side), q, coords, h)
 
 
 class Mtu:
