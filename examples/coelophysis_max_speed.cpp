@@ -5,12 +5,8 @@
 // supplies more than half of the external MTP moment at mid-stance
 // (summary.json's mtp_motor_share_midstance). Each speed's outputs go to
 // OUT/speed_<v>/, the steps to OUT/max_speed.json.
-#include <iostream>
 #include <string>
 
-#include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
-#include "predgait/model/model_locator.hpp"
 #include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
@@ -19,12 +15,7 @@ int main(int argc, char** argv) {
   c.defaultOut = "results/coelophysis_max_speed";
   c.reference = "6.65 m/s";
   c.variantFolder = "coelophysis/variants";
-  try {
-    c.study = predgait::gait::readGaitStudyFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
-  } catch (const predgait::Error& e) {
-    std::cerr << c.program << ": " << e.what() << "\n";
-    return 1;
-  }
+  c.problemFile = "coelophysis/coelophysis_run.json";
   c.stopReason = [](const predgait::gait::GaitSolution& s) -> std::string {
     // A striding gait: each foot has a stance and a swing, and the body travels.
     const auto& m = s.metrics;

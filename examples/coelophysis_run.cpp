@@ -4,11 +4,7 @@
 // 2.15 body weights; effort, and the head and feet kept near the midline),
 // on 50 mesh intervals of the half cycle; --variant applies one of the
 // study's sensitivity variants (models/coelophysis/variants/).
-#include <iostream>
 
-#include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
-#include "predgait/model/model_locator.hpp"
 #include "predgait_support/study_command.hpp"
 
 int main(int argc, char** argv) {
@@ -20,11 +16,6 @@ int main(int argc, char** argv) {
       "cycle with left-right symmetry, effort per distance plus the head and feet midline terms.";
   c.defaultOut = "results/coelophysis_run";
   c.variantFolder = "coelophysis/variants";
-  try {
-    c.study = predgait::gait::readGaitStudyFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
-  } catch (const predgait::Error& e) {
-    std::cerr << c.program << ": " << e.what() << "\n";
-    return 1;
-  }
+  c.problemFile = "coelophysis/coelophysis_run.json";
   return predgait::gait::runStudyCommand(c, argc, argv);
 }

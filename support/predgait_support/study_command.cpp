@@ -27,6 +27,18 @@ void applyModelVariant(GaitStudy& study, const std::string& file) {
   study.modelVariant = v.name;
 }
 
+// The study of a shipped problem file, if the command names one.
+bool loadProblemFile(const std::string& program, const std::string& problemFile, GaitStudy& study) {
+  if (problemFile.empty()) return true;
+  try {
+    study = readGaitStudyFile(findModelFile(problemFile));
+    return true;
+  } catch (const Error& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return false;
+  }
+}
+
 // The variants a shipped folder offers, by name ("cranial-com, ...").
 std::string variantNames(const std::string& folder) {
   std::vector<std::string> names;
@@ -68,6 +80,24 @@ std::string usage(const StudyCommand& c) {
   return os.str();
 }
 
+void checkCommonOptions(const GaitStudy& study) {
+  if (study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
+  if (study.threads < 0 || study.threads > ThreadPool::kMaxThreads)
+    throw Error("--threads: 0 (one per core) to " + std::to_string(ThreadPool::kMaxThreads));
+}
+
+// The options every study command shares; true if `a` is one of them.
+bool commonOption(const std::string& a, const std::function<std::string()>& value, GaitStudy& study,
+                  const std::string& variantFolder) {
+  if (a == "--intervals") study.meshIntervals = parseWholeNumber(a, value());
+  else if (a == "--threads") study.threads = parseWholeNumber(a, value());
+  else if (a == "--max-iter") study.ipoptOptions.push_back({"max_iter", std::to_string(parseWholeNumber(a, value()))});
+  else if (a == "--quiet") study.progressInterval = 0;
+  else if (a == "--variant" && !variantFolder.empty()) applyModelVariant(study, modelVariantFile(variantFolder, value()));
+  else return false;
+  return true;
+}
+
 }  // namespace
 
 double parseNumber(const std::string& option, const std::string& text) {
@@ -92,6 +122,7 @@ int parseWholeNumber(const std::string& option, const std::string& text) {
 }
 
 int runStudyCommand(StudyCommand c, int argc, char** argv) {
+  if (!loadProblemFile(c.program, c.problemFile, c.study)) return 1;
   std::string out = c.defaultOut;
   ResultsFolderOptions results;
   try {
@@ -108,8 +139,7 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         out = value();
       } else if (a == "--speed") {
         c.study.problem.targetSpeed = parseNumber(a, value());
-      } else if (a == "--intervals") {
-        c.study.meshIntervals = parseWholeNumber(a, value());
+      } else if (commonOption(a, value, c.study, c.variantFolder)) {
       } else if (a == "--scheme") {
         c.study.scheme = ocp::schemeFromString(value());
       } else if (a == "--muscle-model") {
@@ -124,10 +154,6 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         std::stringstream list(value());
         std::string item;
         while (std::getline(list, item, ',')) c.study.meshContinuation.push_back(parseWholeNumber(a, item));
-      } else if (a == "--threads") {
-        c.study.threads = parseWholeNumber(a, value());
-      } else if (a == "--max-iter") {
-        c.study.ipoptOptions.push_back({"max_iter", std::to_string(parseWholeNumber(a, value()))});
       } else if (a == "--tol") {
         c.study.ipoptOptions.push_back({"tol", value()});
       } else if (a == "--ipopt") {
@@ -135,20 +161,14 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
         const size_t eq = nv.find('=');
         if (eq == std::string::npos || eq == 0) throw Error("--ipopt: expected NAME=VALUE, got '" + nv + "'");
         c.study.ipoptOptions.push_back({nv.substr(0, eq), nv.substr(eq + 1)});
-      } else if (a == "--variant" && !c.variantFolder.empty()) {
-        applyModelVariant(c.study, modelVariantFile(c.variantFolder, value()));
       } else if (a == "--overwrite") {
         results.overwrite = true;
-      } else if (a == "--quiet") {
-        c.study.progressInterval = 0;
       } else {
         throw Error("unknown option " + a);
       }
     }
     if (!(c.study.problem.targetSpeed > 0.0)) throw Error("--speed must be positive");
-    if (c.study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
-    if (c.study.threads < 0 || c.study.threads > ThreadPool::kMaxThreads)
-      throw Error("--threads: 0 (one per core) to " + std::to_string(ThreadPool::kMaxThreads));
+    checkCommonOptions(c.study);
     for (const int n : c.study.meshContinuation)
       if (n < 2 || n >= c.study.meshIntervals)
         throw Error("--continuation: each coarse mesh needs at least 2 and fewer than --intervals intervals");
@@ -212,6 +232,7 @@ std::string maxSpeedUsage(const MaxSpeedCommand& c) {
 }  // namespace
 
 int runMaxSpeedCommand(MaxSpeedCommand c, int argc, char** argv) {
+  if (!loadProblemFile(c.program, c.problemFile, c.study)) return 1;
   std::string out = c.defaultOut;
   std::string lastGuess = c.study.initialGuess;
   try {
@@ -228,19 +249,11 @@ int runMaxSpeedCommand(MaxSpeedCommand c, int argc, char** argv) {
       else if (a == "--start" || a == "--speed") c.study.problem.targetSpeed = parseNumber(a, value());
       else if (a == "--step") c.step = parseNumber(a, value());
       else if (a == "--limit") c.limit = parseNumber(a, value());
-      else if (a == "--intervals") c.study.meshIntervals = parseWholeNumber(a, value());
-      else if (a == "--max-iter") c.study.ipoptOptions.push_back({"max_iter", std::to_string(parseWholeNumber(a, value()))});
-      else if (a == "--threads") c.study.threads = parseWholeNumber(a, value());
       else if (a == "--guess") lastGuess = value();
-      else if (a == "--variant" && !c.variantFolder.empty())
-        applyModelVariant(c.study, modelVariantFile(c.variantFolder, value()));
-      else if (a == "--quiet") c.study.progressInterval = 0;
-      else throw Error("unknown option " + a);
+      else if (!commonOption(a, value, c.study, c.variantFolder)) throw Error("unknown option " + a);
     }
     if (!(c.study.problem.targetSpeed > 0.0) || !(c.step > 0.0)) throw Error("--start and --step must be positive");
-    if (c.study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
-    if (c.study.threads < 0 || c.study.threads > ThreadPool::kMaxThreads)
-      throw Error("--threads: 0 (one per core) to " + std::to_string(ThreadPool::kMaxThreads));
+    checkCommonOptions(c.study);
   } catch (const std::exception& e) {
     std::cerr << c.program << ": " << e.what() << "\n" << maxSpeedUsage(c);
     return 2;

@@ -15,6 +15,9 @@ struct StudyCommand {
   std::string description;  ///< one paragraph for --help
   std::string defaultOut;   ///< output folder unless --out is given
   GaitStudy study;          ///< defaults the options override
+  /// A shipped problem file (e.g. "coelophysis/coelophysis_run.json"): its
+  /// study replaces `study` before the options apply. Empty: `study` as set.
+  std::string problemFile;
   /// A shipped folder of model-variant files (e.g. "coelophysis/variants"):
   /// `--variant NAME` applies NAME.json from it ('-' in NAME read as '_').
   /// Empty: no --variant option.
@@ -39,6 +42,7 @@ struct MaxSpeedCommand {
   std::string program, defaultOut;
   std::string reference;  ///< what the report compares with ("seed study: 3.4 m/s")
   GaitStudy study;        ///< targetSpeed is the start speed
+  std::string problemFile;  ///< as StudyCommand's
   double step = 0.05, limit = 8.0;
   std::function<std::string(const GaitSolution&)> stopReason;
   std::string variantFolder;  ///< as StudyCommand's
