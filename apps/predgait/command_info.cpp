@@ -97,13 +97,17 @@ nlohmann::json toJson(const Model& model) {
   out["contacts"] = contacts;
   json motors = json::array();
   for (const MotorSpec& m : model.spec().motors) {
-    motors.push_back({{"name", m.name}, {"coordinate", m.coordinate}, {"optimal_torque", m.optimalTorque}});
+    motors.push_back({{"name", m.name},
+                      {"coordinate", m.coordinate},
+                      {"optimal_torque", m.optimalTorque},
+                      {"time_constant", m.timeConstant}});
   }
   out["motors"] = motors;
   json ignored = json::array();
   for (const IgnoredComponentSpec& c : model.spec().ignoredComponents)
     ignored.push_back({{"type", c.type}, {"name", c.name}, {"reason", c.reason}, {"source", c.source}});
   out["ignored_components"] = ignored;
+  out["warnings"] = model.spec().warnings;
   return out;
 }
 
@@ -143,6 +147,11 @@ void printText(const Model& model, std::ostream& os) {
       os << "  " << c.type << " " << c.name << (c.source.empty() ? "" : " (" + c.source + ")") << ": " << c.reason
          << "\n";
   }
+  const auto& warnings = model.spec().warnings;
+  if (!warnings.empty()) {
+    os << warnings.size() << " warnings (--strict makes them errors):\n";
+    for (const std::string& w : warnings) os << "  warning: " << w << "\n";
+  }
 }
 
 }  // namespace
@@ -150,19 +159,22 @@ void printText(const Model& model, std::ostream& os) {
 int runInfo(const Args& given) {
   Args args = given;
   if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << "usage: predgait info MODEL [--json] [--ignore NAME ...]   (--ignore: .osim models)\n"
+    std::cout << "usage: predgait info MODEL [--json] [--ignore NAME ...] [--strict]   (--ignore, --strict: .osim models)\n"
+                 "  --strict: the model's warnings (questionable inertias) are errors.\n"
                  "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving.\n";
     return 0;
   }
   const bool json = takeFlag(args, "--json");
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");
+  options.strict = takeFlag(args, "--strict");
   if (args.size() != 1) {
-    std::cerr << "usage: predgait info MODEL [--json] [--ignore NAME ...]   (--ignore: .osim models)\n";
+    std::cerr << "usage: predgait info MODEL [--json] [--ignore NAME ...] [--strict]   (--ignore, --strict: .osim models)\n";
     return 2;
   }
   // An OpenSim model may need components left out to load at all.
-  const Model model = options.ignore.empty() ? Model::fromFile(args[0]) : Model(importOsimFile(args[0], options));
+  const bool defaults = options.ignore.empty() && !options.strict;
+  const Model model = defaults ? Model::fromFile(args[0]) : Model(importOsimFile(args[0], options));
   if (json)
     std::cout << toJson(model).dump(2) << "\n";
   else

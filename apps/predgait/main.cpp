@@ -65,7 +65,7 @@ namespace {
 const char* kUsage =
     "usage: predgait <command> [options]\n"
     "commands:\n"
-    "  info MODEL [--json] [--ignore NAME ...]\n"
+    "  info MODEL [--json] [--ignore NAME ...] [--strict]\n"
     "                        coordinates (range, default, mirror), bodies with masses,\n"
     "                        total mass, muscles, contacts and motors of a model\n"
     "  fit-muscles MODEL [--json] [--samples N] [--tolerance M] [--refit]\n"

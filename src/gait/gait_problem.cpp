@@ -78,18 +78,31 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
     throw Error("gait problem: the half cycle mirrors one side onto the other, but in model " + model.name() + " " +
                 asymmetric);
   bodyWeight_ = model.totalMass() * model.spec().gravity.norm();
+  // Settings <= 0 are derived; each derived value is listed for the log.
+  auto derive = [&](double& value, double derived, const std::string& what) {
+    if (value > 0.0) return;
+    value = derived;
+    derivedDefaults_.push_back(what + " " + text::shortNumber(value));
+  };
   {
     hipHeight_ = computeHipHeight();
     const double g = model.spec().gravity.norm(), h = hipHeight_;
     for (int j = 0; j < n_; ++j)
       accelerationUnit_.push_back(model.coordinate(j).kind == AxisKind::Rotation ? g / h : g);
-    if (settings_.maxRotationalSpeed <= 0.0) settings_.maxRotationalSpeed = 6.0 * std::sqrt(g / h);
-    if (settings_.maxTranslationalSpeed <= 0.0) settings_.maxTranslationalSpeed = std::sqrt(g * h);
-    if (settings_.maxRotationalAcceleration <= 0.0) settings_.maxRotationalAcceleration = 150.0 * g / h;
-    if (settings_.maxTranslationalAcceleration <= 0.0) settings_.maxTranslationalAcceleration = 15.0 * g;
+    derivedDefaults_.push_back("hip height h " + text::shortNumber(h) + " m" +
+                               (settings_.hipHeight > 0.0 ? " (given)" : " (the hip joints standing)"));
+    derive(settings_.maxRotationalSpeed, 6.0 * std::sqrt(g / h), "max rotational speed 6 sqrt(g/h), rad/s:");
+    derive(settings_.maxTranslationalSpeed, std::sqrt(g * h), "max translational speed sqrt(g h), m/s:");
+    derive(settings_.maxRotationalAcceleration, 150.0 * g / h, "max rotational acceleration 150 g/h, rad/s^2:");
+    derive(settings_.maxTranslationalAcceleration, 15.0 * g, "max translational acceleration 15 g, m/s^2:");
   }
-  if (settings_.minDuration <= 0.0) settings_.minDuration = guessedDuration() / 3.0;
-  if (settings_.maxDuration <= 0.0) settings_.maxDuration = guessedDuration() * 3.0;
+  derivedDefaults_.push_back("guessed half-cycle duration " + text::shortNumber(guessedDuration()) +
+                             " s (Alexander's stride 2.3 h (v^2/(g h))^0.3, Froude number " +
+                             text::shortNumber(settings_.targetSpeed * settings_.targetSpeed /
+                                               (model.spec().gravity.norm() * hipHeight_)) +
+                             ")");
+  derive(settings_.minDuration, guessedDuration() / 3.0, "min half-cycle duration (guess / 3), s:");
+  derive(settings_.maxDuration, guessedDuration() * 3.0, "max half-cycle duration (guess x 3), s:");
   if (!(settings_.minDuration < settings_.maxDuration))
     throw Error("gait problem: the minimum half-cycle duration must be below the maximum");
   // The base link's node: the last node of the floating-base chain.
@@ -131,20 +144,55 @@ Eigen::VectorXd GaitProblem::standingPosture() const {
 }
 
 double GaitProblem::computeHipHeight() const {
-  // The highest hip-like point: the origin of the first node below the
-  // floating base, standing, above the ground plane.
+  if (settings_.hipHeight > 0.0) return settings_.hipHeight;
+  // The hips: the sided joints (their coordinates mirror onto others) the
+  // fewest joints below the floating base, standing, above the ground plane.
+  // The highest joint below the base would be the lumbar joint of a human
+  // (1.05 m where the hips stand at 0.91 m).
   multibody::TreeData data(model().tree());
   multibody::forwardKinematics(model().tree(), data, standingPosture());
-  double h = 0.0;
   const auto& tree = model().tree();
-  auto isBase = [&](int node) { return model().coordinate(tree.nodeCoordinate(node)).floatingBase; };
+  auto coordinateOf = [&](int node) -> const Coordinate& { return model().coordinate(tree.nodeCoordinate(node)); };
+  auto isBase = [&](int node) { return coordinateOf(node).floatingBase; };
+  auto sided = [&](int node) { return coordinateOf(node).mirror != tree.nodeCoordinate(node); };
+  // A joint's first node: its parent belongs to another joint.
+  auto firstOfJoint = [&](int node) {
+    const int p = tree.node(node).parent;
+    return p < 0 || coordinateOf(p).joint != coordinateOf(node).joint;
+  };
+  auto jointsBelowBase = [&](int node) {
+    int depth = 0;
+    for (int i = node; i >= 0 && !isBase(i); i = tree.node(i).parent)
+      if (firstOfJoint(i)) ++depth;
+    return depth;
+  };
+  int best = std::numeric_limits<int>::max();
+  double sum = 0.0;
+  int count = 0;
   for (int i = 0; i < tree.size(); ++i) {
-    const int p = tree.node(i).parent;
-    if (p >= 0 && isBase(p) && !isBase(i)) h = std::max(h, data.position[i].y() - model().spec().groundPlane.height);
+    if (isBase(i) || !sided(i) || !firstOfJoint(i)) continue;
+    const int depth = jointsBelowBase(i);
+    const double y = data.position[i].y() - model().spec().groundPlane.height;
+    if (depth < best) {
+      best = depth;
+      sum = 0.0;
+      count = 0;
+    }
+    if (depth == best) {
+      sum += y;
+      ++count;
+    }
   }
+  double h = count > 0 ? sum / count : 0.0;
+  if (count == 0)  // no sided joint: the highest joint just below the base
+    for (int i = 0; i < tree.size(); ++i) {
+      const int p = tree.node(i).parent;
+      if (p >= 0 && isBase(p) && !isBase(i)) h = std::max(h, data.position[i].y() - model().spec().groundPlane.height);
+    }
   if (!(h > 0.0))
     throw Error("gait problem: model " + model().name() +
-                " has no joint below its floating base above the ground at the default posture (a hip)");
+                " has no hip joints (sided joints below the floating base) above the ground at the default posture; "
+                "give hip_height in the problem");
   return h;
 }
 

@@ -17,6 +17,7 @@
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 
@@ -299,7 +300,7 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
                "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "threads",
-               "progress_interval", "ipopt", "geometry", "comment"});
+               "progress_interval", "ipopt", "geometry", "hip_height", "left_right_differences", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
   s.modelFile = r.resolve(r.text(j, "model", "model", ""), true, "model");
@@ -370,6 +371,13 @@ GaitStudy readGaitStudyFile(const std::string& path) {
     p.minDuration = d.lower;
     p.maxDuration = d.upper;
   }
+  const std::string leftRight = r.text(j, "left_right_differences", "left_right_differences", "warn");
+  if (leftRight != "warn" && leftRight != "error") r.fail("left_right_differences", "must be \"warn\" or \"error\"");
+  s.leftRightDifferencesAreErrors = leftRight == "error";
+  if (j.contains("hip_height")) {
+    p.hipHeight = r.number(j, "hip_height", "hip_height", 0.0);
+    if (!(p.hipHeight > 0.0)) r.fail("hip_height", "must be positive, m");
+  }
   if (j.contains("objective")) {
     const json& list = j.at("objective");
     if (!list.is_array() || list.empty()) r.fail("objective", "must be a non-empty list of goals {\"goal\": ...}");
@@ -406,7 +414,12 @@ GaitStudy readGaitStudyFile(const std::string& path) {
     s.ipoptOptions.push_back({it.key(), value});
   }
   const json& g = r.object(j, "geometry");
-  r.allowOnly(g, "geometry", {"samples", "length_tolerance", "moment_arm_tolerance"});
+  r.allowOnly(g, "geometry", {"samples", "length_tolerance", "moment_arm_tolerance", "ranges"});
+  const json& ranges = r.object(g, "ranges");
+  for (auto it = ranges.begin(); it != ranges.end(); ++it) {
+    const ocp::Bounds b = r.pair(it.value(), "geometry.ranges." + it.key());
+    s.geometry.coordinateRanges[it.key()] = {b.lower, b.upper};
+  }
   s.geometry.numSamples = r.integer(g, "samples", "geometry.samples", s.geometry.numSamples);
   s.geometry.fit.lengthTolerance = r.number(g, "length_tolerance", "geometry.length_tolerance", s.geometry.fit.lengthTolerance);
   s.geometry.fit.momentArmTolerance =
@@ -414,19 +427,59 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   return s;
 }
 
+geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitStudy& study) {
+  geometry::MuscleGeometrySettings settings = study.geometry;
+  for (const auto& [name, b] : study.problem.coordinateBounds)
+    if (model.findCoordinate(name) >= 0) settings.coordinateRanges.emplace(name, std::make_pair(b.lower, b.upper));
+  for (const auto& [name, range] : settings.coordinateRanges)
+    if (model.findCoordinate(name) < 0)
+      throw Error("gait study: geometry range given for unknown coordinate \"" + name + "\"");
+  return settings;
+}
+
+namespace {
+// The symmetry constraint assumes the sides are mirror images: say where not.
+void checkLeftRight(const Model& model, const GaitStudy& study, std::ostream* log) {
+  const std::vector<std::string> differences = mirrorDifferences(model);
+  if (differences.empty()) return;
+  if (study.leftRightDifferencesAreErrors) {
+    std::string all;
+    for (const std::string& d : differences) all += "\n  " + d;
+    throw Error("gait study: model " + model.name() + " is not left-right symmetric, and the half cycle mirrors one "
+                "side onto the other (left_right_differences \"error\"):" + all);
+  }
+  if (!log) return;
+  *log << "predgait: warning: model " << model.name() << " has " << differences.size()
+       << " left-right differences; the half-cycle symmetry assumes mirror images (left_right_differences "
+          "\"error\" refuses them):\n";
+  for (const std::string& d : differences) *log << "predgait: warning:   " << d << "\n";
+}
+}  // namespace
+
 GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
   if (!(study.problem.targetSpeed > 0.0)) throw Error("gait study: the target speed must be positive");
   if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
   model_ = std::make_unique<Model>(Model::fromFile(findModelFile(study.modelFile)));
-  geometry_ = geometry::loadOrFitMuscleGeometry(*model_, study.geometry);
+  if (log)
+    for (const std::string& w : model_->spec().warnings) *log << "predgait: warning: " << w << "\n";
+  checkLeftRight(*model_, study, log);
+  const geometry::MuscleGeometrySettings fitSettings = geometryFitSettings(*model_, study);
+  geometry_ = geometry::loadOrFitMuscleGeometry(*model_, fitSettings);
   if (log) {
     *log << "predgait: model " << model_->name() << " (" << model_->numCoordinates() << " coordinates, "
          << model_->spec().muscles.size() << " MTUs, " << model_->spec().contacts.size() << " contacts), MTU geometry "
          << (geometry_.fromCache ? "from " + geometry_.cacheFile : std::string("fitted")) << "\n";
-    for (const std::string& f : geometry_.failedFits())
-      *log << "predgait: warning: the polynomial of " << f << " missed the fit thresholds\n";
+    if (!fitSettings.coordinateRanges.empty())
+      *log << "predgait: MTU geometry fitted over the problem's bounds of " << fitSettings.coordinateRanges.size()
+           << " coordinates (geometry.ranges, else coordinate_bounds), the model's ranges elsewhere\n";
+    for (const geometry::MuscleGeometry& g : geometry_.muscles)
+      if (!g.fit.converged)
+        *log << "predgait: warning: the polynomial of " << g.name << " missed the fit thresholds: " << g.fit.message
+             << "\n";
   }
   problem_ = std::make_unique<GaitProblem>(*model_, geometry_, study.problem);
+  if (log)
+    for (const std::string& d : problem_->derivedDefaults()) *log << "predgait: derived " << d << "\n";
   ocp::TranscriptionOptions options;
   options.scheme = study.scheme;
   options.intervals = study.meshIntervals;

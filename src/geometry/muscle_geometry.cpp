@@ -4,6 +4,7 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
@@ -40,6 +41,7 @@ std::string MuscleGeometrySettings::key() const {
   // Bump the scheme tag whenever the sampling or fitting changes.
   ss << "scheme=2 samples=" << numSamples << " seed=" << seed << " order=" << fit.minOrder << ".." << fit.maxOrder
      << " tol=" << fit.lengthTolerance << "," << fit.momentArmTolerance;
+  for (const auto& [name, range] : coordinateRanges) ss << " range:" << name << "=" << range.first << "," << range.second;
   return ss.str();
 }
 
@@ -64,8 +66,15 @@ std::string hashText(const std::string& text) {
   return ss.str();
 }
 
+std::pair<double, double> fitRange(const Model& model, const MuscleGeometrySettings& settings, int j) {
+  const Coordinate& c = model.coordinate(j);
+  auto it = settings.coordinateRanges.find(c.name);
+  return it == settings.coordinateRanges.end() ? std::make_pair(c.lower, c.upper) : it->second;
+}
+
 muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath& path, int numSamples,
-                                            unsigned int seed, int* redrawn) {
+                                            unsigned int seed, int* redrawn, const MuscleGeometrySettings* ranges) {
+  static const MuscleGeometrySettings modelRanges;
   const int k = static_cast<int>(path.spannedCoordinates.size());
   muscle::MtuGeometrySamples s;
   s.coordinates.resize(numSamples, k);
@@ -73,10 +82,8 @@ muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath
   s.momentArms.resize(numSamples, k);
   s.lower.resize(k);
   s.upper.resize(k);
-  for (int j = 0; j < k; ++j) {
-    s.lower[j] = model.coordinate(path.spannedCoordinates[j]).lower;
-    s.upper[j] = model.coordinate(path.spannedCoordinates[j]).upper;
-  }
+  for (int j = 0; j < k; ++j)
+    std::tie(s.lower[j], s.upper[j]) = fitRange(model, ranges ? *ranges : modelRanges, path.spannedCoordinates[j]);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   multibody::TreeData data(model.tree());
@@ -123,7 +130,7 @@ MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySett
     const std::string canonical = text::endsWith(mg.name, "_l") ? mirroredName(mg.name) : mg.name;
     const unsigned int seed = settings.seed ^ static_cast<unsigned int>(std::stoull(hashText(canonical).substr(8), nullptr, 16));
     const muscle::MtuGeometrySamples samples =
-        sampleMusclePath(model, paths[m], settings.numSamples, seed, &mg.redrawnPostures);
+        sampleMusclePath(model, paths[m], settings.numSamples, seed, &mg.redrawnPostures, &settings);
     mg.fit = muscle::fitMtuPolynomial(samples, settings.fit);
     set.muscles.push_back(std::move(mg));
   }

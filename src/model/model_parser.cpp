@@ -479,9 +479,14 @@ private:
     spec_.links.push_back(std::move(link));
   }
 
-  void checkInertia(const XMLElement* e, const Eigen::Matrix3d& inertia) const {
-    const std::string problem = inertiaProblem(inertia);
-    if (!problem.empty()) fail(e, problem);
+  // A questionable inertia the dynamics survive is a warning, as in the
+  // OpenSim importer (a converted .osim file must read back).
+  void checkInertia(const XMLElement* e, const Eigen::Matrix3d& inertia) {
+    const InertiaProblem problem = inertiaProblem(inertia);
+    if (problem.message.empty()) return;
+    if (problem.breaksDynamics) fail(e, problem.message);
+    spec_.warnings.push_back(
+        InputError(SourceLocation{file_, e ? e->GetLineNum() : 0}, describe(e), problem.message).what());
   }
 
   // ------------------------------------------------------------ joints

@@ -70,19 +70,30 @@ std::string axisRedundancy(const std::vector<AxisSpec>& all, const AxisSpec& axi
   return "";
 }
 
-std::string inertiaProblem(const Eigen::Matrix3d& inertia) {
+InertiaProblem inertiaProblem(const Eigen::Matrix3d& inertia) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d m = solver.eigenvalues();  // ascending
   const std::string moments =
       text::shortNumber(m[0]) + ", " + text::shortNumber(m[1]) + ", " + text::shortNumber(m[2]);
+  // Rounding in a file's products of inertia can leave a principal moment a
+  // hair below zero; a relative 1e-9 of the largest is rounding.
+  const double rounding = 1e-9 * std::abs(m[2]);
+  if (!(m[0] > -rounding) || !(m[2] > 0.0))
+    return {"inertia is not physically valid: its principal moments (" + moments + " kg m^2) must all be positive",
+            true};
   if (!(m[0] > 0.0))
-    return "inertia is not physically valid: its principal moments (" + moments + " kg m^2) must all be positive";
+    return {"inertia is not physically valid: its smallest principal moment (" + moments +
+                " kg m^2) is not positive, though only by rounding",
+            false};
   // A rigid body's principal moments obey A + B >= C; allow for rounding.
   if (m[0] + m[1] < m[2] * (1.0 - 1e-9))
-    return "inertia is not physically valid: its principal moments (" + moments +
-           " kg m^2) violate the triangle inequality (" + text::shortNumber(m[0]) + " + " + text::shortNumber(m[1]) +
-           " < " + text::shortNumber(m[2]) + ")";
-  return "";
+    return {"inertia is not physically valid: its principal moments (" + moments +
+                " kg m^2) violate the triangle inequality (" + text::shortNumber(m[0]) + " + " +
+                text::shortNumber(m[1]) + " < " + text::shortNumber(m[2]) +
+                "); predgait's dynamics use it as given, its Simbody system (forward simulation, checks) the largest "
+                "moment lowered to the sum of the others",
+            false};
+  return {};
 }
 
 }  // namespace predgait

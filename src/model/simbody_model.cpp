@@ -1,4 +1,6 @@
 #include "predgait/model/simbody_model.hpp"
+
+#include <Eigen/Eigenvalues>
 #include "predgait/model/force_element_parameters.hpp"
 
 #include <functional>
@@ -20,11 +22,27 @@ SimTK::Transform toSimTK(const RigidTransform& x) {
   return SimTK::Transform(SimTK::Rotation(m, true), toSimTK(x.translation));
 }
 
+// Simbody refuses an inertia whose principal moments violate the triangle
+// inequality, which field models hold and OpenSim runs (its Release Simbody
+// does not check; Debian's does). predgait's own dynamics take such an
+// inertia as it is; the Simbody oracle gets the nearest valid one: the
+// largest principal moment lowered to the sum of the other two.
+Eigen::Matrix3d simbodyAcceptedInertia(const Eigen::Matrix3d& inertia) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+  Eigen::Vector3d m = solver.eigenvalues();  // ascending
+  if (!(m[0] + m[1] < m[2])) return inertia;
+  m[2] = m[0] + m[1];
+  const Eigen::Matrix3d& v = solver.eigenvectors();
+  const Eigen::Matrix3d fixed = v * m.asDiagonal() * v.transpose();
+  return 0.5 * (fixed + fixed.transpose());
+}
+
 SimTK::Body bodyOf(const LinkSpec& link) {
   if (!link.hasInertial || link.mass <= 0.0) return SimTK::Body::Massless();
+  const Eigen::Matrix3d accepted = simbodyAcceptedInertia(link.inertia);
   SimTK::Mat33 I;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) I(r, c) = link.inertia(r, c);
+    for (int c = 0; c < 3; ++c) I(r, c) = accepted(r, c);
   const SimTK::Vec3 com = toSimTK(link.centerOfMass);
   // Simbody wants the inertia about the body origin.
   const SimTK::Inertia aboutCom(I);

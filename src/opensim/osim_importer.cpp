@@ -45,8 +45,10 @@ using text::inQuotes;
 constexpr double kPi = 3.14159265358979323846;
 // OpenSim's ConditionalPathPoint is active within its range widened by this.
 constexpr double kConditionTolerance = 1e-5;
-// OpenSim 4.0 files are version 40000.
-constexpr int kFirstSupportedVersion = 40000;
+// OpenSim 4.0 files are version 40000; OpenSim 3 wrote 30000-series files
+// (joints inside bodies, names instead of socket paths), read too.
+constexpr int kFirstSupportedVersion = 30000;
+constexpr int kFirstVersion4 = 40000;
 
 const std::set<std::string>& supportedJointTypes() {
   static const std::set<std::string> types = {"PinJoint",  "SliderJoint",    "PlanarJoint", "WeldJoint",  "FreeJoint",
@@ -56,7 +58,8 @@ const std::set<std::string>& supportedJointTypes() {
 
 const std::set<std::string>& muscleTypes() {
   static const std::set<std::string> types = {"DeGrooteFregly2016Muscle", "Thelen2003Muscle",
-                                              "Millard2012EquilibriumMuscle"};
+                                              "Millard2012EquilibriumMuscle", "Schutte1993Muscle",
+                                              "Schutte1993Muscle_Deprecated"};
   return types;
 }
 
@@ -143,8 +146,9 @@ public:
     if (version < kFirstSupportedVersion)
       fail(root, "OpenSimDocument",
            "document version " + std::string(root->Attribute("Version") ? root->Attribute("Version") : "(none)") +
-               " predates the OpenSim 4 format (40000) this importer reads; open and save the model with "
-               "OpenSim 4 to convert it");
+               " predates the OpenSim 3 and 4 formats (30000 and 40000) this importer reads; open and save the model "
+               "with OpenSim 4 to convert it");
+    openSim3_ = version < kFirstVersion4;
     model_ = root->FirstChildElement("Model");
     if (!model_) fail(root, "OpenSimDocument", "holds no <Model>");
     spec_.name = nameOf(model_);
@@ -170,6 +174,13 @@ private:
     throw InputError(SourceLocation{file_, at ? at->GetLineNum() : 0}, element, message);
   }
   [[noreturn]] void fail(const XMLElement* at, const std::string& message) const { fail(at, describe(at), message); }
+
+  // What OpenSim accepts and the dynamics survive: a warning, or an error
+  // in strict mode (or where `fatal`).
+  void warnOrFail(const XMLElement* at, const std::string& element, const std::string& message, bool fatal = false) {
+    if (fatal || options_.strict) fail(at, element, message + (fatal ? "" : " (strict mode)"));
+    spec_.warnings.push_back(InputError(SourceLocation{file_, at ? at->GetLineNum() : 0}, element, message).what());
+  }
 
   static std::string nameOf(const XMLElement* e) {
     const char* n = e ? e->Attribute("name") : nullptr;
@@ -415,7 +426,10 @@ private:
         forces_.push_back(e);  // every other component acts as a force (and may be unsupported)
       }
     };
-    for (const XMLElement* e : setObjects("BodySet")) take(e);
+    for (const XMLElement* e : setObjects("BodySet")) {
+      if (openSim3_ && takeOpenSim3Body(e)) continue;
+      take(e);
+    }
     for (const XMLElement* e : setObjects("JointSet")) take(e);
     for (const XMLElement* e : setObjects("ContactGeometrySet")) take(e);
     for (const XMLElement* e : setObjects("ConstraintSet")) take(e);
@@ -431,6 +445,85 @@ private:
       if (ignore_.count(nameOf(e))) fail(e, component(e), "bodies cannot be ignored (a skeleton without it would differ)");
     for (const XMLElement* e : joints_)
       if (ignore_.count(nameOf(e))) fail(e, component(e), "joints cannot be ignored (a skeleton without it would differ)");
+  }
+
+  // ------------------------------------------------------------ OpenSim 3
+  // An OpenSim 3 Body holds its joint (<Joint><CustomJoint .../></Joint>);
+  // the ground is the Body without one. Returns true for the ground (not a
+  // body of the model); collects the joint of any other.
+  bool takeOpenSim3Body(const XMLElement* b) {
+    const XMLElement* holder = child(b, "Joint");
+    const XMLElement* joint = holder ? holder->FirstChildElement() : nullptr;
+    if (joint) {
+      if (joint->NextSiblingElement()) fail(joint->NextSiblingElement(), component(b), "a body has one joint");
+      joints_.push_back(joint);
+      return false;
+    }
+    if (ground3_)
+      fail(b, component(b), "a second body without a joint (OpenSim 3: only the ground, here " +
+                                inQuotes(nameOf(ground3_)) + ", has none)");
+    ground3_ = b;
+    return true;
+  }
+
+  const XMLElement* openSim3Body(const XMLElement* at, const std::string& name) const {
+    if (ground3_ && nameOf(ground3_) == name) return ground3_;
+    for (const XMLElement* b : bodies_)
+      if (nameOf(b) == name) return b;
+    fail(at, "body " + inQuotes(name) + " is not defined");
+  }
+
+  // The frames OpenSim 3 gives by name and offset where OpenSim 4 has socket
+  // paths: a joint's parent (parent_body, location_in_parent,
+  // orientation_in_parent) and child (its own body, location, orientation);
+  // a path point's <body>; a contact geometry's <body_name>.
+  BodyFrame openSim3Frame(const XMLElement* owner, const char* socket) const {
+    const std::string_view which = socket;
+    auto offset = [&](const XMLElement* body, const char* location, const char* orientation) {
+      BodyFrame f = frame(body);
+      RigidTransform x;
+      x.translation = vector3Or(owner, location, Eigen::Vector3d::Zero());
+      x.rotation = bodyFixedXyz(vector3Or(owner, orientation, Eigen::Vector3d::Zero()));
+      f.inBody = compose(f.inBody, x);
+      return f;
+    };
+    auto named = [&](const char* property) {
+      const XMLElement* p = child(owner, property);
+      if (!p) fail(owner, component(owner), "missing <" + std::string(property) + "> (OpenSim 3)");
+      return frame(openSim3Body(p, std::string(textOf(p))));
+    };
+    if (isJointTag(owner->Name()) && which == "socket_parent_frame")
+      return offset(openSim3Body(child(owner, "parent_body") ? child(owner, "parent_body") : owner,
+                                 stringOf(owner, "parent_body")),
+                    "location_in_parent", "orientation_in_parent");
+    if (isJointTag(owner->Name()) && which == "socket_child_frame") {
+      const XMLElement* holder = owner->Parent() ? owner->Parent()->ToElement() : nullptr;
+      const XMLElement* body = holder && holder->Parent() ? holder->Parent()->ToElement() : nullptr;
+      if (!body || std::string_view(body->Name()) != "Body") fail(owner, "an OpenSim 3 joint belongs to a Body's <Joint>");
+      return offset(body, "location", "orientation");
+    }
+    if (which == "socket_parent_frame") return named("body");
+    if (which == "socket_frame") return named("body_name");
+    fail(owner, component(owner), "missing <" + std::string(socket) + ">");
+  }
+
+  // A joint's coordinates: <coordinates> (OpenSim 4) or
+  // <CoordinateSet><objects> (OpenSim 3).
+  const XMLElement* coordinateList(const XMLElement* joint) const {
+    if (const XMLElement* list = child(joint, "coordinates")) return list;
+    const XMLElement* set = openSim3_ ? child(joint, "CoordinateSet") : nullptr;
+    return set ? child(set, "objects") : nullptr;
+  }
+
+  // OpenSim 3 bodies give inertia_xx ... inertia_yz, OpenSim 4 one <inertia>.
+  std::optional<Eigen::Matrix3d> openSim3Inertia(const XMLElement* b) const {
+    static const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz"};
+    if (!openSim3_ || !child(b, names[0])) return std::nullopt;
+    double v[6];
+    for (int i = 0; i < 6; ++i) v[i] = numberOr(b, names[i], 0.0);
+    Eigen::Matrix3d inertia;
+    inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+    return inertia;
   }
 
   // ------------------------------------------------------------ frames
@@ -450,12 +543,13 @@ private:
   }
 
   BodyFrame socketFrame(const XMLElement* owner, const char* socket) const {
+    if (openSim3_ && !child(owner, socket)) return openSim3Frame(owner, socket);
     return frame(socketTarget(owner, socket));
   }
 
   // ------------------------------------------------------------ ground and bodies
   void buildGround() {
-    const XMLElement* ground = child(model_, "Ground");
+    const XMLElement* ground = openSim3_ ? ground3_ : child(model_, "Ground");
     groundName_ = ground ? nameOf(ground) : "ground";
     if (groundName_.empty()) groundName_ = "ground";
     spec_.groundLink = groundName_;
@@ -485,8 +579,12 @@ private:
         if (v.size() != 6) fail(p, component(b), "<inertia> needs 6 numbers (Ixx Iyy Izz Ixy Ixz Iyz), got " +
                                                      std::to_string(v.size()));
         inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
-        const std::string problem = inertiaProblem(inertia);
-        if (!problem.empty()) fail(p, component(b), problem);
+        const InertiaProblem problem = inertiaProblem(inertia);
+        if (!problem.message.empty()) warnOrFail(p, component(b), problem.message, problem.breaksDynamics);
+      } else if (const std::optional<Eigen::Matrix3d> old = openSim3Inertia(b)) {
+        inertia = *old;
+        const InertiaProblem problem = inertiaProblem(inertia);
+        if (!problem.message.empty()) warnOrFail(child(b, "inertia_xx"), component(b), problem.message, problem.breaksDynamics);
       } else {
         fail(b, component(b), "missing <inertia>");
       }
@@ -715,7 +813,7 @@ private:
     if (booleanOr(e, "reverse", false)) unsupported(e, "reversed joints (<reverse>true</reverse>)");
     j.parentFrame = socketFrame(e, "socket_parent_frame");
     j.childFrame = socketFrame(e, "socket_child_frame");
-    if (const XMLElement* list = child(e, "coordinates"))
+    if (const XMLElement* list = coordinateList(e))
       for (const XMLElement* c = list->FirstChildElement("Coordinate"); c; c = c->NextSiblingElement("Coordinate")) {
         const std::string name = nameOf(c);
         if (name.empty()) fail(c, "a Coordinate needs a name");
@@ -963,12 +1061,12 @@ private:
     if (muscleTypes().count(tag)) importMuscle(f);
     else if (tag == "SmoothSphereHalfSpaceForce") importSmoothContact(f);
     else if (tag == "HuntCrossleyForce") importHuntCrossley(f);
-    else if (tag == "CoordinateActuator") importActuator(f);
+    else if (tag == "CoordinateActuator" || tag == "ActivationCoordinateActuator") importActuator(f);
     else if (tag == "CoordinateLimitForce") importLimitForce(f);
     else if (isForceTag(tag))
       unsupported(f, "predgait imports DeGrooteFregly2016Muscle, Thelen2003Muscle, Millard2012EquilibriumMuscle, "
-                     "SmoothSphereHalfSpaceForce, HuntCrossleyForce, CoordinateActuator and CoordinateLimitForce; "
-                     "leave it out with --ignore " + name);
+                     "SmoothSphereHalfSpaceForce, HuntCrossleyForce, CoordinateActuator, "
+                     "ActivationCoordinateActuator and CoordinateLimitForce; leave it out with --ignore " + name);
     else
       unsupported(f, "unknown component type (leave it out with --ignore " + name + ")");
   }
@@ -998,7 +1096,11 @@ private:
     m.maxIsometricForce = positive(f, "max_isometric_force", 1000.0);
     m.optimalFiberLength = positive(f, "optimal_fiber_length", 0.1);
     m.tendonSlackLength = positive(f, "tendon_slack_length", 0.2);
-    m.pennationAngleAtOptimal = nonNegative(f, "pennation_angle_at_optimal", 0.0);
+    // OpenSim 3's Schutte muscles may still call it pennation_angle.
+    m.pennationAngleAtOptimal = nonNegative(
+        f, child(f, "pennation_angle_at_optimal") || !child(f, "pennation_angle") ? "pennation_angle_at_optimal"
+                                                                                  : "pennation_angle",
+        0.0);
     if (!(m.pennationAngleAtOptimal < 0.5 * kPi))
       fail(child(f, "pennation_angle_at_optimal"), component(f), "<pennation_angle_at_optimal> must be below pi/2");
     m.maxContractionVelocity = positive(f, "max_contraction_velocity", 10.0);
@@ -1021,6 +1123,19 @@ private:
       m.deactivationTimeConstant = positive(f, "deactivation_time_constant", 0.050);
       m.fiberDamping = 0.0;  // Thelen's fibre has no damping
       strain = positive(f, "FmaxTendonStrain", 0.04);
+    } else if (type == "Schutte1993Muscle" || type == "Schutte1993Muscle_Deprecated") {
+      // Schutte's activation, da/dt = (u - a)(c1 u + c2) / time_scale, has a
+      // first-order time constant of time_scale / (c1 + c2) at full
+      // excitation and time_scale / c2 at none (OpenSim's defaults 0.1,
+      // 7.667, 1.459687: 11 and 69 ms).
+      const double scale = positive(f, "time_scale", 0.1);
+      const double c1 = nonNegative(f, "activation1", 7.667), c2 = positive(f, "activation2", 1.459687);
+      m.activationTimeConstant = scale / (c1 + c2);
+      m.deactivationTimeConstant = scale / c2;
+      m.fiberDamping = nonNegative(f, "damping", 0.1);
+      // Its tendon is a tabulated curve, not carried; 3.3 % strain at F_max
+      // (Thelen's and SIMM's tendon, an assumption for this muscle).
+      strain = 0.033;
     } else {  // Millard2012EquilibriumMuscle
       const XMLElement* act = child(f, "MuscleFirstOrderActivationDynamicModel");  // before OpenSim 4
       m.activationTimeConstant = positive(act && !child(f, "activation_time_constant") ? act : f,
@@ -1435,6 +1550,11 @@ private:
     // scale the optimal torque so the motor reaches the same torques.
     const double reach = std::max(std::abs(lo), std::abs(hi));
     m.optimalTorque = std::isfinite(reach) && reach > 0.0 ? optimal * reach : optimal;
+    // OpenSim's ActivationCoordinateActuator has predgait's motor dynamics,
+    // da/dt = (e - a) / tau (its default tau 0.01 s); a plain
+    // CoordinateActuator has none and keeps predgait's default.
+    if (std::string_view(f->Name()) == "ActivationCoordinateActuator")
+      m.timeConstant = positive(f, "activation_time_constant", 0.01);
     spec_.motors.push_back(std::move(m));
   }
 
@@ -1475,6 +1595,8 @@ private:
   std::unordered_map<const XMLElement*, Node*> nodeOf_;
   std::vector<const XMLElement*> bodies_, joints_, forces_, constraints_, contactGeometry_;
   std::string groundName_;
+  bool openSim3_ = false;                  // a 30000-series document
+  const XMLElement* ground3_ = nullptr;    // OpenSim 3: the Body without a joint
   std::map<std::string, RigidTransform> linkFromBody_;
   std::map<std::string, const XMLElement*> coordinateElements_;
   std::map<std::string, double> locked_;

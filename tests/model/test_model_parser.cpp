@@ -424,7 +424,7 @@ const BadModel kBadModels[] = {
     // physics
     {"zero_mass", "link name=\"shank_r\"", "mass value=\"0\" must be positive"},
     {"negative_mass", "link name=\"pelvis\"", "mass value=\"-40\" must be positive"},
-    {"invalid_inertia", "link name=\"shank_r\"", "triangle inequality"},
+    {"invalid_inertia", "link name=\"shank_r\"", "principal moments"},
     {"negative_inertia", "link name=\"thigh_r\"", "must all be positive"},
     {"lower_not_below_upper", "joint name=\"knee_r\"", "lower (0.1) must be less than upper (-2)"},
     {"default_outside_range", "predgait:coordinate name=\"pelvis_ty\"", "default 2.5 lies outside its range [0, 2]"},

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bad_input.hpp"
+#include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/opensim/osim_importer.hpp"
@@ -21,7 +22,7 @@ using BadOsim = predgait::testing::BadInputCase;
 
 const BadOsim kBadFiles[] = {
     {"xml_syntax", "mass", "XML syntax error"},
-    {"old_version", "OpenSimDocument", "predates the OpenSim 4 format"},
+    {"old_version", "OpenSimDocument", "predates the OpenSim 3 and 4 formats"},
     {"not_a_number", "Body name=\"thigh\"", "<mass> \"five\" is not a number"},
     {"bad_range", "Coordinate name=\"hip_flexion\"", "lower (2) must be less than upper (-1)"},
     {"invalid_inertia", "Body name=\"thigh\"", "triangle inequality"},
@@ -55,8 +56,39 @@ class BadOsimTest : public ::testing::TestWithParam<BadOsim> {};
 
 TEST_P(BadOsimTest, IsRefusedWithFileElementAndLine) {
   const BadOsim& bad = GetParam();
+  // Strict: what is otherwise a warning (invalid_inertia) is refused too.
+  predgait::OsimImportOptions strict;
+  strict.strict = true;
   predgait::testing::expectRefusedAtMarkedLine(dataPath(std::string("bad_osim/") + bad.file + ".osim"), bad,
-                                               [](const std::string& p) { predgait::importOsimFile(p); });
+                                               [&](const std::string& p) { predgait::importOsimFile(p, strict); });
+}
+
+TEST(OsimErrors, AQuestionableInertiaIsAWarningNamingFileBodyAndLine) {
+  // OpenSim runs models whose principal moments violate the triangle
+  // inequality (the Falisse et al. 2022 toes); the dynamics are defined.
+  const std::string path = dataPath("bad_osim/invalid_inertia.osim");
+  const predgait::ModelSpec spec = predgait::importOsimFile(path);
+  ASSERT_EQ(spec.warnings.size(), 1u);
+  const std::string prefix = path + ":" + std::to_string(predgait::testing::markedLine(path)) + ": <Body name=\"thigh\">: ";
+  EXPECT_EQ(spec.warnings[0].rfind(prefix, 0), 0u) << spec.warnings[0];
+  EXPECT_NE(spec.warnings[0].find("triangle inequality"), std::string::npos);
+  EXPECT_NO_THROW(predgait::Model{spec});
+  EXPECT_TRUE(predgait::importOsimFile(dataPath("bad_osim/base.osim")).warnings.empty());
+}
+
+TEST(OsimErrors, AnInertiaThatBreaksTheDynamicsIsAlwaysAnError) {
+  std::string xml = predgait::readFile(dataPath("bad_osim/base.osim"));
+  const std::string good = "<inertia>0.1 0.02 0.1 0 0 0</inertia>";
+  ASSERT_NE(xml.find(good), std::string::npos);
+  xml.replace(xml.find(good), good.size(), "<inertia>0.1 -0.02 0.1 0 0 0</inertia>");
+  try {
+    predgait::importOsimString(xml, "negative.osim");
+    FAIL() << "a negative principal moment was accepted";
+  } catch (const predgait::InputError& e) {
+    EXPECT_EQ(e.element(), "Body name=\"thigh\"");
+    EXPECT_EQ(e.where().line, 12);
+    EXPECT_NE(e.message().find("must all be positive"), std::string::npos) << e.what();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, BadOsimTest, ::testing::ValuesIn(kBadFiles),

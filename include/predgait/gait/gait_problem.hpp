@@ -60,6 +60,9 @@ struct GaitProblemSettings {
   /// Half-cycle duration bounds, s; <= 0: derived from the cold-start guess
   /// (one third to three times it).
   double minDuration = 0.0, maxDuration = 0.0;
+  /// The hip height h the bounds, units and cold start derive from, m; <= 0:
+  /// the hip joints' height standing (GaitProblem::hipHeight()).
+  double hipHeight = 0.0;
 };
 
 class GaitProblem : public ocp::Problem {
@@ -115,8 +118,14 @@ public:
   /// The guessed half-cycle duration: half the stride of Alexander's
   /// dynamic-similarity relation lambda = 2.3 h (v^2 / (g h))^0.3.
   double guessedDuration() const;
-  /// Hip height standing (the highest joint just below the floating base).
+  /// Hip height: settings.hipHeight, or the hip joints' mean height
+  /// standing (the sided joints, by the mirror map, fewest joints below the
+  /// floating base; the highest joint just below it if none is sided).
   double hipHeight() const { return hipHeight_; }
+  /// Every setting the problem derived rather than was given (hip height,
+  /// speed and acceleration bounds, duration bounds), one line each with
+  /// its value and rule, for the log.
+  const std::vector<std::string>& derivedDefaults() const { return derivedDefaults_; }
   /// The default posture with the vertical floating-base translation set so
   /// the lowest contact sphere touches the ground: the cold start's posture.
   Eigen::VectorXd standingPosture() const;
@@ -139,6 +148,7 @@ private:
   int baseNode_ = -1;
   double bodyWeight_ = 0.0;
   double hipHeight_ = 1.0;
+  std::vector<std::string> derivedDefaults_;
   std::vector<double> accelerationUnit_;  ///< g/h (rotations) or g (translations)
   std::vector<int> stateMirror_, stateMirrorSign_, controlMirror_, controlMirrorSign_;
 

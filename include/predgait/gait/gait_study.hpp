@@ -38,12 +38,21 @@ struct GaitStudy {
   std::string initialGuess;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
+  /// The half cycle mirrors one side onto the other: each left-right
+  /// difference of the model (mirrorDifferences) is logged as a warning, or
+  /// with this set, refused as an error before the solve.
+  bool leftRightDifferencesAreErrors = false;
 };
 
 /// Reads a problem file (JSON); relative paths in it are relative to the
 /// file's folder (shipped model names are found too). Throws InputError
 /// naming the file and the key on bad content, before any solving.
 GaitStudy readGaitStudyFile(const std::string& path);
+
+/// The MTU-geometry fit settings of a study: study.geometry, its ranges
+/// completed with the problem's coordinate bounds (the model's range where
+/// neither gives one). Throws on a range for an unknown coordinate.
+geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitStudy& study);
 
 /// A study's model, geometry, problem and transcription, built and checked.
 class GaitStudySetup {

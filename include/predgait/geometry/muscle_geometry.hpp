@@ -5,7 +5,9 @@
 // postures, the order raised from 3 until the RMSEs meet the thresholds.
 // Fits are cached in a file beside the model, keyed by a hash of the model
 // file and the fit settings, and reused when the key matches.
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "predgait/geometry/muscle_path.hpp"
@@ -18,6 +20,12 @@ struct MuscleGeometrySettings {
   int numSamples = 5000;        ///< random postures per MTU (>= 5000 in the seed study)
   unsigned int seed = 20210101; ///< postures are reproducible
   muscle::PolynomialFitSettings fit;
+  /// The range each coordinate is sampled over, by name (lower, upper; rad
+  /// or m); a coordinate not listed is sampled over its model range. A gait
+  /// study fills it with the problem's coordinate bounds: a model's ranges
+  /// (+-120 deg at a human hip) are far wider than a gait visits, and a fit
+  /// over them misses thresholds it meets over the gait's range.
+  std::map<std::string, std::pair<double, double>> coordinateRanges;
   /// A short text of everything that changes a fit, for the cache key.
   std::string key() const;
 };
@@ -39,13 +47,18 @@ struct MuscleGeometrySet {
   std::vector<std::string> failedFits() const;
 };
 
+/// The range coordinate `j` is sampled over: settings.coordinateRanges where
+/// listed, else the model's range.
+std::pair<double, double> fitRange(const Model& model, const MuscleGeometrySettings& settings, int j);
+
 /// Random postures of the coordinates a path spans (uniform within their
-/// ranges, the others at their defaults) with the exact length and moment
+/// fit ranges, the others at their defaults) with the exact length and moment
 /// arms of the path at each. A posture where a wrapped path does not
 /// converge is drawn again (counted in *redrawn); more than 1 % of the draws
 /// failing is an Error naming the MTU and the last failure.
 muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath& path, int numSamples,
-                                            unsigned int seed, int* redrawn = nullptr);
+                                            unsigned int seed, int* redrawn = nullptr,
+                                            const MuscleGeometrySettings* ranges = nullptr);
 
 /// Fits every MTU of the model (no cache).
 MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySettings& settings = {});

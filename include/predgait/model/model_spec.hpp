@@ -265,6 +265,11 @@ struct ModelSpec {
   std::vector<ContactSpec> contacts;
   std::vector<MotorSpec> motors;
   std::vector<IgnoredComponentSpec> ignoredComponents;
+  /// What the source file holds that OpenSim accepts but is physically
+  /// questionable (an inertia violating the triangle inequality, ...), one
+  /// "FILE:LINE: <ELEMENT>: MESSAGE" line each; the strict mode of the
+  /// readers makes them errors instead.
+  std::vector<std::string> warnings;
 
   const LinkSpec* findLink(const std::string& name) const;
   const JointSpec* findJoint(const std::string& name) const;
@@ -279,9 +284,16 @@ struct ModelSpec {
 /// skipped in `before`). Empty if it would not.
 std::string axisRedundancy(const std::vector<AxisSpec>& before, const AxisSpec& axis);
 
-/// Why an inertia about the centre of mass is not physically valid (a
-/// principal moment not positive, or the triangle inequality violated).
-/// Empty if it is valid.
-std::string inertiaProblem(const Eigen::Matrix3d& inertia);
+/// Why an inertia about the centre of mass is not physically valid.
+/// `breaksDynamics`: a principal moment not positive (beyond rounding), so
+/// the mass matrix may be singular: always an error. Otherwise (the triangle
+/// inequality violated, a principal moment negative only by rounding) the
+/// dynamics are well defined and OpenSim runs such models: a warning unless
+/// the reader is strict. Empty message if the inertia is valid.
+struct InertiaProblem {
+  std::string message;
+  bool breaksDynamics = false;
+};
+InertiaProblem inertiaProblem(const Eigen::Matrix3d& inertia);
 
 }  // namespace predgait

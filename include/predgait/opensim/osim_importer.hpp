@@ -22,6 +22,11 @@ struct OsimImportOptions {
   /// (dropped from every path that wraps over them). A name that matches
   /// no such component is an error.
   std::vector<std::string> ignore;
+  /// Physically questionable content OpenSim accepts (an inertia violating
+  /// the triangle inequality) is a warning in ModelSpec::warnings; strict
+  /// makes it an error. Content that would break the dynamics (mass <= 0, a
+  /// principal moment <= 0) is always an error.
+  bool strict = false;
 };
 
 /// Reads an .osim file. Throws predgait::InputError ("FILE:LINE: <ELEMENT>:

@@ -34,7 +34,7 @@
     <inertial>
       <origin xyz="0 -0.2 0"/>
       <mass value="3"/>
-      <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.5"/> <!--ERR-->
+      <inertia ixx="0.05" ixy="0" ixz="0" iyy="-0.005" iyz="0" izz="0.5"/> <!--ERR-->
     </inertial>
   </link>
   <joint name="knee_r" type="revolute">
