@@ -17,8 +17,11 @@
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/gait/model_variant.hpp"
+#include "model_edit_reader.hpp"
 #include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model_locator.hpp"
+#include "predgait/model/model_parser.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 
 namespace fs = std::filesystem;
@@ -31,7 +34,7 @@ namespace {
 // Reading one problem file, with errors that name the file and the key.
 class StudyReader {
 public:
-  StudyReader(std::string file, const std::string& text) : file_(std::move(file)) {
+  StudyReader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {
     // Where the parser is, as a key path ("mesh.intervals", "ipopt.tol",
     // "midline_goals[1].weight"), kept by the parser callback so that errors
     // the parser raises without a position (a number overflowing a double)
@@ -194,6 +197,8 @@ public:
   }
 
   const json& root() const { return root_; }
+  const std::string& file() const { return file_; }
+  const std::string& sourceText() const { return text_; }
 
   // ${NAME} in a path: the environment variable NAME (so a shared problem
   // file can name data that lives elsewhere on each machine, e.g.
@@ -218,6 +223,7 @@ public:
 
 private:
   std::string file_;
+  std::string text_;
   json root_;
 };
 
@@ -300,10 +306,21 @@ GaitStudy readGaitStudyFile(const std::string& path) {
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
                "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "threads",
-               "progress_interval", "ipopt", "geometry", "hip_height", "left_right_differences", "comment"});
+               "progress_interval", "ipopt", "geometry", "model_variant", "model_edits", "hip_height",
+               "left_right_differences", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
   s.modelFile = r.resolve(r.text(j, "model", "model", ""), true, "model");
+  // The variant's edits first, then the file's own (docs/model-edits.md).
+  if (j.contains("model_variant")) {
+    const ModelVariant v = readModelVariantFile(r.resolve(r.text(j, "model_variant", "model_variant", ""), false, "model_variant"));
+    s.modelVariant = v.name;
+    s.modelEdits = v.edits;
+  }
+  if (j.contains("model_edits")) {
+    const std::vector<ModelEdit> own = readModelEditList(j.at("model_edits"), r.file(), r.sourceText(), "model_edits");
+    s.modelEdits.insert(s.modelEdits.end(), own.begin(), own.end());
+  }
   if (!j.contains("speed")) r.fail("speed", "missing: the target average speed, m/s");
   s.problem.targetSpeed = r.number(j, "speed", "speed", 0.0);
   if (!(s.problem.targetSpeed > 0.0)) r.fail("speed", "must be positive");
@@ -459,7 +476,12 @@ void checkLeftRight(const Model& model, const GaitStudy& study, std::ostream* lo
 GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
   if (!(study.problem.targetSpeed > 0.0)) throw Error("gait study: the target speed must be positive");
   if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
-  model_ = std::make_unique<Model>(Model::fromFile(findModelFile(study.modelFile)));
+  ModelSpec spec = readModelFile(findModelFile(study.modelFile));
+  GaitProblemSettings settings = study.problem;
+  // Locked coordinates are bounds of the problem, overriding its own.
+  for (const auto& [name, band] : applyModelEdits(spec, study.modelEdits).coordinateBounds)
+    settings.coordinateBounds[name] = ocp::Bounds(band.lower, band.upper);
+  model_ = std::make_unique<Model>(std::move(spec));
   if (log)
     for (const std::string& w : model_->spec().warnings) *log << "predgait: warning: " << w << "\n";
   checkLeftRight(*model_, study, log);
@@ -476,8 +498,10 @@ GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
       if (!g.fit.converged)
         *log << "predgait: warning: the polynomial of " << g.name << " missed the fit thresholds: " << g.fit.message
              << "\n";
+    if (!study.modelVariant.empty()) *log << "predgait: model variant " << study.modelVariant << "\n";
+    for (const AppliedEditSpec& e : model_->spec().appliedEdits) *log << "predgait: model edit: " << e.description << "\n";
   }
-  problem_ = std::make_unique<GaitProblem>(*model_, geometry_, study.problem);
+  problem_ = std::make_unique<GaitProblem>(*model_, geometry_, settings);
   if (log)
     for (const std::string& d : problem_->derivedDefaults()) *log << "predgait: derived " << d << "\n";
   ocp::TranscriptionOptions options;

@@ -720,7 +720,8 @@ private:
 
   // ------------------------------------------------------------ coordinates
   void parseCoordinateOverride(const XMLElement* e) {
-    allowAttributes(e, {"name", "lower", "upper", "default", "damping", "mirror", "mirror_sign"});
+    allowAttributes(e, {"name", "lower", "upper", "default", "damping", "stiffness", "stiffness_offset", "mirror",
+                        "mirror_sign"});
     allowChildren(e, {"predgait:limit_torque"});
     std::string name = requiredName(e, "name");
     auto it = coordinateIndex_.find(name);
@@ -735,6 +736,11 @@ private:
       requireNonNegative(e, "damping", *d);
       c.spec.damping = *d;
     }
+    if (std::optional<double> k = optionalNumber(e, "stiffness")) {
+      requireNonNegative(e, "stiffness", *k);
+      c.spec.stiffness = *k;
+    }
+    if (std::optional<double> q0 = optionalNumber(e, "stiffness_offset")) c.spec.stiffnessOffset = *q0;
     c.spec.mirror = optionalName(e, "mirror");
     if (std::optional<double> s = optionalNumber(e, "mirror_sign")) {
       if (*s != 1.0 && *s != -1.0)
@@ -816,7 +822,8 @@ private:
 
   void parseMuscle(const XMLElement* e) {
     allowAttributes(e, {"name", "f_max", "l_opt", "l_ts", "alpha_opt", "v_max", "tau_act", "tau_deact",
-                        "tendon_stiffness", "fiber_damping", "rigid_tendon", "rest_length", "k_mtu", "mirror"});
+                        "tendon_stiffness", "fiber_damping", "rigid_tendon", "rest_length", "k_mtu", "max_force_scale",
+                        "mirror"});
     allowChildren(e, {"predgait:point", "predgait:path_wrap"});
     MuscleSpec m;
     m.name = requiredName(e, "name");
@@ -839,6 +846,7 @@ private:
     m.rigidTendon = booleanOr(e, "rigid_tendon", false);
     if (e->Attribute("rest_length")) m.restLength = positiveOr(e, "rest_length", 0.0);
     if (e->Attribute("k_mtu")) m.passiveStiffness = nonNegativeOr(e, "k_mtu", 0.0);
+    m.maxForceScale = positiveOr(e, "max_force_scale", 1.0);
     m.mirror = optionalName(e, "mirror");
     int index = 0;
     for (const XMLElement* p : children(e, "predgait:point")) m.path.push_back(pathPoint(p, ++index));

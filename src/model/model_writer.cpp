@@ -157,6 +157,8 @@ private:
     number("upper", c.upper);
     number("default", c.defaultValue);
     number("damping", c.damping);
+    if (c.stiffness != 0.0) number("stiffness", c.stiffness);
+    if (c.stiffnessOffset != 0.0) number("stiffness_offset", c.stiffnessOffset);
     if (c.mirror) attr("mirror", *c.mirror);
     if (c.mirrorSign) attr("mirror_sign", *c.mirrorSign > 0 ? "+1" : "-1");
     if (c.limitTorque) {
@@ -218,6 +220,7 @@ private:
     if (m.rigidTendon) attr("rigid_tendon", "true");
     if (m.restLength) number("rest_length", *m.restLength);
     if (m.passiveStiffness) number("k_mtu", *m.passiveStiffness);
+    if (m.maxForceScale != 1.0) number("max_force_scale", m.maxForceScale);
     if (m.mirror) attr("mirror", *m.mirror);
     for (const PathPointSpec& p : m.path) {
       out_.OpenElement("predgait:point");

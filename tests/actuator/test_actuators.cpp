@@ -84,6 +84,15 @@ TEST(PassiveJointTorque, LimitTorquesPushBackIntoRange) {
   pa::evaluatePassiveJointTorque(off, 50.0, 0.0, out);
   EXPECT_EQ(out.torque, 0.0);
   EXPECT_EQ(out.dTorque_dq, 0.0);
+  // The linear spring (PredSim's MTP spring): -k (q - q_0), apart from the limit torque.
+  pa::PassiveJointTorqueParameters spring;
+  spring.stiffness = 25.0;
+  spring.stiffnessOffset = 0.1;
+  pa::evaluatePassiveJointTorque(spring, 0.5, 0.0, out);
+  EXPECT_NEAR(out.springTorque, -10.0, 1e-14);
+  EXPECT_NEAR(out.torque, -10.0, 1e-14);
+  EXPECT_EQ(out.limitTorque, 0.0);
+  EXPECT_EQ(out.dTorque_dq, -25.0);
 }
 
 TEST(PassiveJointTorque, PartialsMatchCentralDifferences) {
@@ -98,6 +107,8 @@ TEST(PassiveJointTorque, PartialsMatchCentralDifferences) {
     p.lowerRate = 20 * u(rng);
     p.upperGain = 5 * u(rng);
     p.upperRate = 20 * u(rng);
+    p.stiffness = 30 * u(rng);
+    p.stiffnessOffset = u(rng) - 0.5;
     Eigen::VectorXd x(2);
     // Within 0.3 rad of the range, where the limit torques stay physical
     // (far outside, exp(20 * 3) would make the check a test of rounding).
@@ -120,8 +131,12 @@ TEST(PassiveJointTorque, PartialsMatchCentralDifferences) {
 TEST(Actuators, ParametersFromSpec) {
   predgait::CoordinateSpec c;
   c.damping = 0.05;
+  c.stiffness = 25.0;
+  c.stiffnessOffset = -0.2;
   auto p = predgait::passiveJointTorqueParameters(c);
   EXPECT_EQ(p.damping, 0.05);
+  EXPECT_EQ(p.stiffness, 25.0);
+  EXPECT_EQ(p.stiffnessOffset, -0.2);
   EXPECT_EQ(p.lowerGain, 0.0);
   predgait::LimitTorqueSpec l;
   l.lowerAngle = -1;

@@ -52,6 +52,8 @@ inline void expectSameModel(const ModelSpec& a, const ModelSpec& b) {
     EXPECT_EQ(x.upper, y.upper) << x.name;
     EXPECT_EQ(x.defaultValue, y.defaultValue) << x.name;
     EXPECT_EQ(x.damping, y.damping) << x.name;
+    EXPECT_EQ(x.stiffness, y.stiffness) << x.name;
+    EXPECT_EQ(x.stiffnessOffset, y.stiffnessOffset) << x.name;
     EXPECT_EQ(x.mirror, y.mirror) << x.name;
     EXPECT_EQ(x.mirrorSign, y.mirrorSign) << x.name;
     ASSERT_EQ(x.limitTorque.has_value(), y.limitTorque.has_value()) << x.name;

@@ -83,6 +83,10 @@ struct CoordinateSpec {
   double upper = 0.0;
   double defaultValue = 0.0;
   double damping = 0.0;  ///< N·m·s/rad (N·s/m): tau = -damping * qdot
+  /// Linear joint spring, N·m/rad (N/m): tau = -stiffness * (q - stiffnessOffset)
+  /// (PredSim's MTP spring in the Falisse et al. 2022 model).
+  double stiffness = 0.0;
+  double stiffnessOffset = 0.0;  ///< rad (m): where the spring's torque is zero
   std::optional<LimitTorqueSpec> limitTorque;
   /// Mirror partner and sign, if the file states them; otherwise Model
   /// derives them (partner from the _l/_r name, sign from the axis geometry).
@@ -197,6 +201,10 @@ struct MuscleSpec {
   /// overrides the problem's global value.
   std::optional<double> restLength;
   std::optional<double> passiveStiffness;
+  /// Multiplies F_max where the problem gives every MTU the same one (the
+  /// simple model's F_max in body weights); model edits that scale or add
+  /// F_max change it as they change maxIsometricForce.
+  double maxForceScale = 1.0;
   std::optional<std::string> mirror;  ///< explicit partner (default from _l/_r)
   SourceLocation where;
 };
@@ -251,6 +259,14 @@ struct IgnoredComponentSpec {
   SourceLocation where;
 };
 
+/// A model edit applied after the model was read (model_edits.hpp).
+struct AppliedEditSpec {
+  std::string description;  ///< describeModelEdit
+  /// It changes the muscle paths, the muscle list or the coordinates: part
+  /// of the MTU-geometry cache key.
+  bool changesMuscleGeometry = false;
+};
+
 struct ModelSpec {
   std::string name;    ///< <robot name=...>
   std::string file;    ///< the file it was read from
@@ -270,6 +286,7 @@ struct ModelSpec {
   /// "FILE:LINE: <ELEMENT>: MESSAGE" line each; the strict mode of the
   /// readers makes them errors instead.
   std::vector<std::string> warnings;
+  std::vector<AppliedEditSpec> appliedEdits;  ///< in the order applied
 
   const LinkSpec* findLink(const std::string& name) const;
   const JointSpec* findJoint(const std::string& name) const;
