@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
+#include <utility>
 
 #include "predgait/core/text_numbers.hpp"
 
@@ -50,6 +52,13 @@ private:
   std::vector<std::string> lines_;
 };
 
+// The same numeric fields of a pair, one labelled comparison each.
+template <class T>
+void compareFields(Differences& d, const std::string& pair, const T& a, const T& b,
+                   std::initializer_list<std::pair<const char*, double T::*>> fields) {
+  for (const auto& [label, field] : fields) d.number(pair + ": " + label, a.*field, b.*field);
+}
+
 template <class T>
 const T* byName(const std::vector<T>& items, const std::string& name) {
   for (const T& t : items)
@@ -82,6 +91,12 @@ void compareCoordinates(const Model& model, Differences& d) {
             " against the mirrored " + range(lo, hi) + " of " + c.name));
     if (p == i) continue;
     d.number(pair + ": damping", c.damping, o.damping);
+    const CoordinateSpec* cs = model.spec().findCoordinate(c.name);
+    const CoordinateSpec* os = model.spec().findCoordinate(o.name);
+    if (cs && os) {
+      d.number(pair + ": spring stiffness", cs->stiffness, os->stiffness);
+      d.number(pair + ": spring offset", c.mirrorSign * cs->stiffnessOffset, os->stiffnessOffset);
+    }
     if (c.limitTorque.has_value() != o.limitTorque.has_value()) {
       d.add(pair + ": limit torque on one side only");
     } else if (c.limitTorque) {
@@ -89,12 +104,13 @@ void compareCoordinates(const Model& model, Differences& d) {
       const LimitTorqueSpec& b = *o.limitTorque;
       // Under sign -1 the lower side of one is the upper side of the other.
       if (c.mirrorSign > 0) {
-        d.number(pair + ": limit torque lower angle", a.lowerAngle, b.lowerAngle);
-        d.number(pair + ": limit torque upper angle", a.upperAngle, b.upperAngle);
-        d.number(pair + ": limit torque lower gain", a.lowerGain, b.lowerGain);
-        d.number(pair + ": limit torque upper gain", a.upperGain, b.upperGain);
-        d.number(pair + ": limit torque lower rate", a.lowerRate, b.lowerRate);
-        d.number(pair + ": limit torque upper rate", a.upperRate, b.upperRate);
+        compareFields<LimitTorqueSpec>(d, pair, a, b,
+                                       {{"limit torque lower angle", &LimitTorqueSpec::lowerAngle},
+                                        {"limit torque upper angle", &LimitTorqueSpec::upperAngle},
+                                        {"limit torque lower gain", &LimitTorqueSpec::lowerGain},
+                                        {"limit torque upper gain", &LimitTorqueSpec::upperGain},
+                                        {"limit torque lower rate", &LimitTorqueSpec::lowerRate},
+                                        {"limit torque upper rate", &LimitTorqueSpec::upperRate}});
       } else {
         d.number(pair + ": limit torque lower angle (mirrored upper)", -a.upperAngle, b.lowerAngle);
         d.number(pair + ": limit torque upper angle (mirrored lower)", -a.lowerAngle, b.upperAngle);
@@ -171,15 +187,16 @@ void compareMuscles(const ModelSpec& spec, Differences& d) {
     const MuscleSpec* b = partnerToReport(spec.muscles, a);
     if (!b) continue;
     const std::string pair = "muscles " + a.name + " / " + b->name;
-    d.number(pair + ": F_max, N", a.maxIsometricForce, b->maxIsometricForce);
-    d.number(pair + ": optimal fibre length, m", a.optimalFiberLength, b->optimalFiberLength);
-    d.number(pair + ": tendon slack length, m", a.tendonSlackLength, b->tendonSlackLength);
-    d.number(pair + ": pennation angle, rad", a.pennationAngleAtOptimal, b->pennationAngleAtOptimal);
-    d.number(pair + ": max contraction velocity", a.maxContractionVelocity, b->maxContractionVelocity);
-    d.number(pair + ": activation time constant, s", a.activationTimeConstant, b->activationTimeConstant);
-    d.number(pair + ": deactivation time constant, s", a.deactivationTimeConstant, b->deactivationTimeConstant);
-    d.number(pair + ": tendon stiffness k_T", a.tendonStiffness, b->tendonStiffness);
-    d.number(pair + ": fibre damping", a.fiberDamping, b->fiberDamping);
+    compareFields<MuscleSpec>(d, pair, a, *b,
+                              {{"F_max, N", &MuscleSpec::maxIsometricForce},
+                               {"optimal fibre length, m", &MuscleSpec::optimalFiberLength},
+                               {"tendon slack length, m", &MuscleSpec::tendonSlackLength},
+                               {"pennation angle, rad", &MuscleSpec::pennationAngleAtOptimal},
+                               {"max contraction velocity", &MuscleSpec::maxContractionVelocity},
+                               {"activation time constant, s", &MuscleSpec::activationTimeConstant},
+                               {"deactivation time constant, s", &MuscleSpec::deactivationTimeConstant},
+                               {"tendon stiffness k_T", &MuscleSpec::tendonStiffness},
+                               {"fibre damping", &MuscleSpec::fiberDamping}});
     d.text(pair + ": rigid tendon", a.rigidTendon ? "true" : "false", b->rigidTendon ? "true" : "false");
     comparePath(pair, a, *b, d);
   }
@@ -192,20 +209,21 @@ void compareContactsAndMotors(const ModelSpec& spec, Differences& d) {
     const std::string pair = "contacts " + a.name + " / " + b->name;
     d.text(pair + ": link", a.link, mirroredName(b->link));
     d.vector(pair + ": centre, m", a.center, mirrored(b->center));
-    d.number(pair + ": radius, m", a.radius, b->radius);
-    d.number(pair + ": stiffness", a.stiffness, b->stiffness);
-    d.number(pair + ": dissipation", a.dissipation, b->dissipation);
-    d.number(pair + ": static friction", a.staticFriction, b->staticFriction);
-    d.number(pair + ": dynamic friction", a.dynamicFriction, b->dynamicFriction);
-    d.number(pair + ": viscous friction", a.viscousFriction, b->viscousFriction);
+    compareFields<ContactSpec>(d, pair, a, *b,
+                               {{"radius, m", &ContactSpec::radius},
+                                {"stiffness", &ContactSpec::stiffness},
+                                {"dissipation", &ContactSpec::dissipation},
+                                {"static friction", &ContactSpec::staticFriction},
+                                {"dynamic friction", &ContactSpec::dynamicFriction},
+                                {"viscous friction", &ContactSpec::viscousFriction}});
   }
   for (const MotorSpec& a : spec.motors) {
     const MotorSpec* b = partnerToReport(spec.motors, a);
     if (!b) continue;
     const std::string pair = "motors " + a.name + " / " + b->name;
     d.text(pair + ": coordinate", a.coordinate, mirroredName(b->coordinate));
-    d.number(pair + ": optimal torque", a.optimalTorque, b->optimalTorque);
-    d.number(pair + ": time constant, s", a.timeConstant, b->timeConstant);
+    compareFields<MotorSpec>(d, pair, a, *b,
+                             {{"optimal torque", &MotorSpec::optimalTorque}, {"time constant, s", &MotorSpec::timeConstant}});
   }
 }
 
