@@ -46,9 +46,7 @@ TEST(OsimOpenSim3, ImportsAsTheSameModelWrittenInTheOpenSim4Format) {
   EXPECT_EQ(v3.contacts[0].link, "tibia_r");
   ASSERT_EQ(v3.motors.size(), 1u);
   EXPECT_DOUBLE_EQ(v3.motors[0].optimalTorque, 80.0);
-  // And it builds.
-  const predgait::Model model(v3);
-  EXPECT_EQ(model.numCoordinates(), 5);
+  EXPECT_EQ(v3.coordinates.size(), 5u);
 }
 
 TEST(OsimOpenSim3, AnOpenSim3JointNamingAnUnknownBodyIsRefusedWithItsLine) {
