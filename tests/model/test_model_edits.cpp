@@ -351,7 +351,7 @@ TEST(ModelEdits, RemovingTheTailKeepsMassComAndCentralInertia) {
   EXPECT_NEAR(a.mass, b.mass, 1e-13);
   EXPECT_LT((a.com - b.com).norm(), 1e-14);
   EXPECT_LT((a.centralInertia - b.centralInertia).norm(), 1e-14 * a.centralInertia.norm());
-  EXPECT_TRUE(inertiaProblem(s.findLink("pelvis")->inertia).empty());
+  EXPECT_TRUE(inertiaProblem(s.findLink("pelvis")->inertia).message.empty());
   EXPECT_NEAR(s.findLink("pelvis")->mass, 4 + 0.5 + 0.3 + 0.2 + 0.1, 1e-14);
   // The CFL kept its ground path (a massless rigid extension of the pelvis).
   for (size_t i = 0; i < 2; ++i)
