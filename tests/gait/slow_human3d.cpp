@@ -15,6 +15,7 @@
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model.hpp"
+#include "predgait/opensim/osim_importer.hpp"
 #include "predgait_support/reference_data.hpp"
 
 namespace gait = predgait::gait;
@@ -36,7 +37,8 @@ const std::string kProblem = std::string(PREDGAIT_SOURCE_DIR) + "/examples/probl
 
 TEST(Human3d, TheModelLoadsWithWarningsOnly) {
   REQUIRE_MODEL();
-  const predgait::Model model = predgait::Model::fromFile(path);
+  // Through the importer itself: that also links its reader for the studies below.
+  const predgait::Model model(predgait::importOsimFile(path));
   EXPECT_EQ(model.numCoordinates(), 31);
   EXPECT_EQ(model.spec().muscles.size(), 92u);
   EXPECT_EQ(model.spec().contacts.size(), 12u);
@@ -52,7 +54,7 @@ TEST(Human3d, TheModelLoadsWithWarningsOnly) {
 TEST(Human3d, MtuGeometryMeetsThreeMillimetresInsideTheProblemsBounds) {
   REQUIRE_MODEL();
   const gait::GaitStudy study = gait::readGaitStudyFile(kProblem);
-  const predgait::Model model = predgait::Model::fromFile(path);
+  const predgait::Model model(predgait::importOsimFile(path));
   const predgait::geometry::MuscleGeometrySettings settings = gait::geometryFitSettings(model, study);
   const predgait::geometry::MuscleGeometrySet set = predgait::geometry::fitMuscleGeometry(model, settings);
   for (const predgait::geometry::MuscleGeometry& g : set.muscles) {
@@ -63,6 +65,7 @@ TEST(Human3d, MtuGeometryMeetsThreeMillimetresInsideTheProblemsBounds) {
 
 TEST(Human3d, DerivativesOfThePredSimProblemOnThreeIntervals) {
   REQUIRE_MODEL();
+  ASSERT_FALSE(predgait::importOsimFile(path).muscles.empty());  // links the .osim reader the study uses
   gait::GaitStudy study = gait::readGaitStudyFile(kProblem);
   study.meshIntervals = 3;
   std::ostringstream log;
