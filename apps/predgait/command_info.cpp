@@ -24,7 +24,7 @@ namespace predgait::cli {
 namespace {
 
 const char* kInfoUsage =
-    "usage: predgait info MODEL [--json] [--ignore NAME ...] [--edits VARIANT_FILE]   (--ignore: .osim models)\n";
+    "usage: predgait info MODEL [--json] [--ignore NAME ...] [--strict] [--edits VARIANT_FILE]   (--ignore, --strict: .osim models)\n";
 
 const char* kindName(AxisKind k) { return k == AxisKind::Rotation ? "rotation" : "translation"; }
 
@@ -105,13 +105,17 @@ nlohmann::json toJson(const Model& model) {
   out["contacts"] = contacts;
   json motors = json::array();
   for (const MotorSpec& m : model.spec().motors) {
-    motors.push_back({{"name", m.name}, {"coordinate", m.coordinate}, {"optimal_torque", m.optimalTorque}});
+    motors.push_back({{"name", m.name},
+                      {"coordinate", m.coordinate},
+                      {"optimal_torque", m.optimalTorque},
+                      {"time_constant", m.timeConstant}});
   }
   out["motors"] = motors;
   json ignored = json::array();
   for (const IgnoredComponentSpec& c : model.spec().ignoredComponents)
     ignored.push_back({{"type", c.type}, {"name", c.name}, {"reason", c.reason}, {"source", c.source}});
   out["ignored_components"] = ignored;
+  out["warnings"] = model.spec().warnings;
   json edits = json::array();
   for (const AppliedEditSpec& e : model.spec().appliedEdits) edits.push_back(e.description);
   out["model_edits"] = edits;
@@ -156,6 +160,11 @@ void printText(const Model& model, std::ostream& os) {
       os << "  " << c.type << " " << c.name << (c.source.empty() ? "" : " (" + c.source + ")") << ": " << c.reason
          << "\n";
   }
+  const auto& warnings = model.spec().warnings;
+  if (!warnings.empty()) {
+    os << warnings.size() << " warnings (--strict makes them errors):\n";
+    for (const std::string& w : warnings) os << "  warning: " << w << "\n";
+  }
   if (!model.spec().appliedEdits.empty()) {
     os << model.spec().appliedEdits.size() << " model edits applied:\n";
     for (const AppliedEditSpec& e : model.spec().appliedEdits) os << "  " << e.description << "\n";
@@ -169,19 +178,22 @@ int runInfo(const Args& given) {
   if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
     std::cout << kInfoUsage
               << "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving;\n"
+                 "  --strict: the model's warnings (questionable inertias) are errors (.osim models);\n"
                  "  --edits: of the model as a model-variant file's edits leave it (docs/model-edits.md).\n";
     return 0;
   }
   const bool json = takeFlag(args, "--json");
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");
+  options.strict = takeFlag(args, "--strict");
   const auto editsFile = takeOption(args, "--edits");
   if (args.size() != 1) {
     std::cerr << kInfoUsage;
     return 2;
   }
   // An OpenSim model may need components left out to load at all.
-  ModelSpec spec = options.ignore.empty() ? readModelFile(args[0]) : importOsimFile(args[0], options);
+  const bool defaults = options.ignore.empty() && !options.strict;
+  ModelSpec spec = defaults ? readModelFile(args[0]) : importOsimFile(args[0], options);
   ModelEditResult edited;
   if (editsFile) edited = applyModelEdits(spec, gait::readModelVariantFile(*editsFile).edits);
   const Model model(std::move(spec));

@@ -13,8 +13,9 @@ void evaluatePassiveJointTorque(const PassiveJointTorqueParameters& p, double q,
   const double up = p.upperGain != 0.0 ? p.upperGain * std::exp(p.upperRate * (q - p.upperAngle)) : 0.0;
   out.limitTorque = lo - up;
   out.dampingTorque = -p.damping * qdot;
-  out.torque = out.limitTorque + out.dampingTorque;
-  out.dTorque_dq = -p.lowerRate * lo - p.upperRate * up;
+  out.springTorque = -p.stiffness * (q - p.stiffnessOffset);
+  out.torque = out.limitTorque + out.dampingTorque + out.springTorque;
+  out.dTorque_dq = -p.lowerRate * lo - p.upperRate * up - p.stiffness;
   out.dTorque_dqdot = -p.damping;
 }
 

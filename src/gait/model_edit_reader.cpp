@@ -301,10 +301,12 @@ ModelEditData readEdit(const EditEntry& f, const std::string& kind) {
     return e;
   }
   if (kind == "set_passive_torques") {
-    f.allowOnly({"coordinates", "both_sides", "damping", "limit_torque"});
+    f.allowOnly({"coordinates", "both_sides", "damping", "stiffness", "stiffness_offset", "limit_torque"});
     SetPassiveTorquesEdit e;
     e.coordinates = f.names("coordinates");
     e.damping = f.number("damping");
+    e.stiffness = f.number("stiffness");
+    e.stiffnessOffset = f.number("stiffness_offset");
     if (f.has("limit_torque")) {
       if (f.at("limit_torque").is_null()) e.removeLimitTorque = true;
       else e.limitTorque = limitTorque(f);

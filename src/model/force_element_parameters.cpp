@@ -28,6 +28,8 @@ muscle::SimpleMtuParameters simpleMtuParameters(const MuscleSpec& spec, double m
 actuator::PassiveJointTorqueParameters passiveJointTorqueParameters(const CoordinateSpec& spec) {
   actuator::PassiveJointTorqueParameters p;
   p.damping = spec.damping;
+  p.stiffness = spec.stiffness;
+  p.stiffnessOffset = spec.stiffnessOffset;
   if (spec.limitTorque) {
     const LimitTorqueSpec& l = *spec.limitTorque;
     p.lowerAngle = l.lowerAngle;

@@ -164,6 +164,7 @@ struct DescribeVisitor {
   std::string operator()(const SetPassiveTorquesEdit& e) const {
     Describer d(kind);
     d.names("coordinates", e.coordinates).number("damping", e.damping);
+    d.number("stiffness", e.stiffness).number("stiffness_offset", e.stiffnessOffset);
     if (e.limitTorque) d.add("limit_torque", describeLimit(*e.limitTorque));
     if (e.removeLimitTorque) d.add("limit_torque", "none");
     return d.str();
@@ -428,8 +429,11 @@ public:
   }
 
   void operator()(const SetPassiveTorquesEdit& e) {
-    if (!e.damping && !e.limitTorque && !e.removeLimitTorque) fail("sets nothing (give damping or limit_torque)");
+    if (!e.damping && !e.stiffness && !e.stiffnessOffset && !e.limitTorque && !e.removeLimitTorque)
+      fail("sets nothing (give damping, stiffness or limit_torque)");
     if (e.damping && !(finite(*e.damping) && *e.damping >= 0.0)) fail("damping must be a finite number >= 0");
+    if (e.stiffness && !(finite(*e.stiffness) && *e.stiffness >= 0.0)) fail("stiffness must be a finite number >= 0");
+    if (e.stiffnessOffset && !finite(*e.stiffnessOffset)) fail("stiffness_offset must be a finite number");
     if (e.limitTorque) {
       const LimitTorqueSpec& l = *e.limitTorque;
       for (double v : {l.lowerAngle, l.upperAngle, l.lowerGain, l.lowerRate, l.upperGain, l.upperRate})
@@ -444,6 +448,10 @@ public:
     for (const std::string& n : expand(s_.coordinates, e.coordinates, "coordinate")) {
       CoordinateSpec& c = *findNamed(s_.coordinates, n);
       if (e.damping) c.damping = *e.damping;
+      if (e.stiffness) c.stiffness = *e.stiffness;
+      // The spring of a partner mirrored with a sign change sits at -q_0.
+      const bool mirroredSpring = !named.count(n) && c.mirrorSign && *c.mirrorSign < 0;
+      if (e.stiffnessOffset) c.stiffnessOffset = mirroredSpring ? -*e.stiffnessOffset : *e.stiffnessOffset;
       if (e.removeLimitTorque) c.limitTorque.reset();
       if (!e.limitTorque) continue;
       LimitTorqueSpec l = *e.limitTorque;

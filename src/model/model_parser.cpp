@@ -479,9 +479,14 @@ private:
     spec_.links.push_back(std::move(link));
   }
 
-  void checkInertia(const XMLElement* e, const Eigen::Matrix3d& inertia) const {
-    const std::string problem = inertiaProblem(inertia);
-    if (!problem.empty()) fail(e, problem);
+  // A questionable inertia the dynamics survive is a warning, as in the
+  // OpenSim importer (a converted .osim file must read back).
+  void checkInertia(const XMLElement* e, const Eigen::Matrix3d& inertia) {
+    const InertiaProblem problem = inertiaProblem(inertia);
+    if (problem.message.empty()) return;
+    if (problem.breaksDynamics) fail(e, problem.message);
+    spec_.warnings.push_back(
+        InputError(SourceLocation{file_, e ? e->GetLineNum() : 0}, describe(e), problem.message).what());
   }
 
   // ------------------------------------------------------------ joints
@@ -715,7 +720,8 @@ private:
 
   // ------------------------------------------------------------ coordinates
   void parseCoordinateOverride(const XMLElement* e) {
-    allowAttributes(e, {"name", "lower", "upper", "default", "damping", "mirror", "mirror_sign"});
+    allowAttributes(e, {"name", "lower", "upper", "default", "damping", "stiffness", "stiffness_offset", "mirror",
+                        "mirror_sign"});
     allowChildren(e, {"predgait:limit_torque"});
     std::string name = requiredName(e, "name");
     auto it = coordinateIndex_.find(name);
@@ -730,6 +736,11 @@ private:
       requireNonNegative(e, "damping", *d);
       c.spec.damping = *d;
     }
+    if (std::optional<double> k = optionalNumber(e, "stiffness")) {
+      requireNonNegative(e, "stiffness", *k);
+      c.spec.stiffness = *k;
+    }
+    if (std::optional<double> q0 = optionalNumber(e, "stiffness_offset")) c.spec.stiffnessOffset = *q0;
     c.spec.mirror = optionalName(e, "mirror");
     if (std::optional<double> s = optionalNumber(e, "mirror_sign")) {
       if (*s != 1.0 && *s != -1.0)

@@ -157,6 +157,8 @@ private:
     number("upper", c.upper);
     number("default", c.defaultValue);
     number("damping", c.damping);
+    if (c.stiffness != 0.0) number("stiffness", c.stiffness);
+    if (c.stiffnessOffset != 0.0) number("stiffness_offset", c.stiffnessOffset);
     if (c.mirror) attr("mirror", *c.mirror);
     if (c.mirrorSign) attr("mirror_sign", *c.mirrorSign > 0 ? "+1" : "-1");
     if (c.limitTorque) {

@@ -43,6 +43,10 @@ struct GaitStudy {
   std::string initialGuess;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
+  /// The half cycle mirrors one side onto the other: each left-right
+  /// difference of the model (mirrorDifferences) is logged as a warning, or
+  /// with this set, refused as an error before the solve.
+  bool leftRightDifferencesAreErrors = false;
 };
 
 /// Reads a problem file (JSON); relative paths in it are relative to the
@@ -56,6 +60,11 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
 /// absolute against `folder`, so it means the same written anywhere. Errors
 /// (broken JSON, duplicate keys) name `source`.
 std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder);
+
+/// The MTU-geometry fit settings of a study: study.geometry, its ranges
+/// completed with the problem's coordinate bounds (the model's range where
+/// neither gives one). Throws on a range for an unknown coordinate.
+geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitStudy& study);
 
 /// A study's model, geometry, problem and transcription, built and checked.
 class GaitStudySetup {

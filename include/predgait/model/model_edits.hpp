@@ -128,13 +128,15 @@ struct AddMotorEdit {
   bool bothSides = false;
 };
 
-/// Sets the passive torques of coordinates: damping, and the exponential
-/// limit torque (`removeLimitTorque` takes it away). With bothSides the
-/// partner gets the same values (mirrored where the model states a mirror
-/// sign of -1).
+/// Sets the passive torques of coordinates: damping, a linear spring
+/// (stiffness about an offset), and the exponential limit torque
+/// (`removeLimitTorque` takes it away). With bothSides the partner gets the
+/// same values (mirrored where the model states a mirror sign of -1).
 struct SetPassiveTorquesEdit {
   NameList coordinates;
   std::optional<double> damping;  ///< N·m·s/rad, >= 0
+  std::optional<double> stiffness;        ///< N·m/rad, >= 0
+  std::optional<double> stiffnessOffset;  ///< rad
   std::optional<LimitTorqueSpec> limitTorque;
   bool removeLimitTorque = false;
 };

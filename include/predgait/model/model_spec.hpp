@@ -88,6 +88,10 @@ struct CoordinateSpec {
   double upper = 0.0;
   double defaultValue = 0.0;
   double damping = 0.0;  ///< N·m·s/rad (N·s/m): tau = -damping * qdot
+  /// Linear joint spring, N·m/rad (N/m): tau = -stiffness * (q - stiffnessOffset)
+  /// (PredSim's MTP spring in the Falisse et al. 2022 model).
+  double stiffness = 0.0;
+  double stiffnessOffset = 0.0;  ///< rad (m): where the spring's torque is zero
   std::optional<LimitTorqueSpec> limitTorque;
   /// Mirror partner and sign, if the file states them; otherwise Model
   /// derives them (partner from the _l/_r name, sign from the axis geometry).
@@ -296,6 +300,11 @@ struct ModelSpec {
   std::vector<ContactSpec> contacts;
   std::vector<MotorSpec> motors;
   std::vector<IgnoredComponentSpec> ignoredComponents;
+  /// What the source file holds that OpenSim accepts but is physically
+  /// questionable (an inertia violating the triangle inequality, ...), one
+  /// "FILE:LINE: <ELEMENT>: MESSAGE" line each; the strict mode of the
+  /// readers makes them errors instead.
+  std::vector<std::string> warnings;
   std::vector<AppliedEditSpec> appliedEdits;  ///< in the order applied
 
   const LinkSpec* findLink(const std::string& name) const;
@@ -311,9 +320,16 @@ struct ModelSpec {
 /// skipped in `before`). Empty if it would not.
 std::string axisRedundancy(const std::vector<AxisSpec>& before, const AxisSpec& axis);
 
-/// Why an inertia about the centre of mass is not physically valid (a
-/// principal moment not positive, or the triangle inequality violated).
-/// Empty if it is valid.
-std::string inertiaProblem(const Eigen::Matrix3d& inertia);
+/// Why an inertia about the centre of mass is not physically valid.
+/// `breaksDynamics`: a principal moment not positive (beyond rounding), so
+/// the mass matrix may be singular: always an error. Otherwise (the triangle
+/// inequality violated, a principal moment negative only by rounding) the
+/// dynamics are well defined and OpenSim runs such models: a warning unless
+/// the reader is strict. Empty message if the inertia is valid.
+struct InertiaProblem {
+  std::string message;
+  bool breaksDynamics = false;
+};
+InertiaProblem inertiaProblem(const Eigen::Matrix3d& inertia);
 
 }  // namespace predgait
