@@ -312,7 +312,8 @@ ocp::Trajectory readHalfCycle(const std::string& path) {
   return out;
 }
 
-ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log) {
+ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log,
+                              bool extraColumnsAllowed) {
   TimeSeriesTable t = readStorageFile(path);
   // The tables writeGaitSolution writes over the full cycle [0, 2T]: the
   // half cycle is their first half (its last row is the one at T).
@@ -361,7 +362,10 @@ ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& proble
     if (names.size() > 20) s += ", ... (" + std::to_string(names.size()) + " in all)";
     return s;
   };
-  if (!unknown.empty())
+  if (!unknown.empty() && extraColumnsAllowed)
+    log << "predgait: warning: the guess " << path << " has " << unknown.size()
+        << " column(s) this model lacks, left out: " << list(unknown) << "\n";
+  else if (!unknown.empty())
     throw InputError({path, 0}, "column labels",
                      std::to_string(unknown.size()) + " column(s) name no state or control of model " + model.name() +
                          ": " + list(unknown) + " (a guess from another model, or a misspelt label?)");

@@ -333,7 +333,7 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   const json& j = r.root();
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
-               "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "threads",
+               "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "initial_guess_columns", "threads",
                "progress_interval", "ipopt", "geometry", "model_variant", "model_edits", "hip_height",
                "left_right_differences", "comment"});
   GaitStudy s;
@@ -438,6 +438,11 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
           makePathConstraint(JsonGoalFields(r, list[i], "path_constraints[" + std::to_string(i) + "]")));
   }
   const std::string guess = r.text(j, "initial_guess", "initial_guess", "cold");
+  {
+    const std::string columns = r.text(j, "initial_guess_columns", "initial_guess_columns", "exact");
+    if (columns != "exact" && columns != "subset") r.fail("initial_guess_columns", "must be \"exact\" or \"subset\"");
+    s.guessMayHaveExtraColumns = columns == "subset";
+  }
   if (guess != "cold") {
     s.initialGuess = r.resolve(guess, false, "initial_guess");
     std::error_code ec;
@@ -541,7 +546,7 @@ GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
     transcription_->setInitialGuess(problem_->coldStart());
   } else {
     std::ostringstream quiet;
-    ocp::Trajectory guess = readGaitGuess(study.initialGuess, *problem_, log ? *log : quiet);
+    ocp::Trajectory guess = readGaitGuess(study.initialGuess, *problem_, log ? *log : quiet, study.guessMayHaveExtraColumns);
     transcription_->setInitialGuess(guess);
   }
 }

@@ -171,7 +171,12 @@ std::string composeRunProblem(const Study& study, const StudyRun& run, const std
   if (!p.contains("threads")) p["threads"] = 1;
   for (const StudySetting& s : study.common) apply(p, s, study.file);
   for (const StudySetting& s : run.settings) apply(p, s, study.file);
-  if (!warmStartGuess.empty()) p["initial_guess"] = warmStartGuess;
+  if (!warmStartGuess.empty()) {
+    p["initial_guess"] = warmStartGuess;
+    // A run warm-started from another named run may have a model variant
+    // with fewer muscles or motors than its source.
+    if (study.kind == StudyKind::Runs) p["initial_guess_columns"] = "subset";
+  }
   return p.dump(2) + "\n";
 }
 

@@ -3,6 +3,7 @@
 // each, inDegrees honoured. And predgait's own full-cycle tables have
 // strictly increasing times (no repeated row at 2T), so they read back,
 // coordinates.mot as a guess included.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -118,6 +119,12 @@ TEST_F(WarmStartGuess, UnknownColumnIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find(q0 + "_typo"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
   }
+  // "subset" (a warm start from a variant with more elements) leaves the
+  // column out, says so, and starts that coordinate from mid-bounds.
+  std::ostringstream subsetLog;
+  const predgait::ocp::Trajectory t = gait::readGaitGuess(bad.string(), setup_->problem(), subsetLog, true);
+  EXPECT_NE(subsetLog.str().find("left out: " + q0 + "_typo"), std::string::npos) << subsetLog.str();
+  EXPECT_EQ(std::count(t.stateNames.begin(), t.stateNames.end(), q0), 0);
   fs::remove(bad);
 }
 

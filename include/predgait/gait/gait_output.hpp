@@ -39,6 +39,9 @@ ocp::Trajectory readHalfCycle(const std::string& path);
 /// `inDegrees=yes` is honoured (angles, angular speeds and accelerations
 /// converted to radians), and a full-cycle table written by predgait
 /// (coordinates.mot, speeds.sto, ...) contributes its first half cycle.
-ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log);
+/// With `extraColumnsAllowed`, columns naming no state or control of the
+/// problem are left out with a warning on `log` instead of refused.
+ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log,
+                              bool extraColumnsAllowed = false);
 
 }  // namespace predgait::gait

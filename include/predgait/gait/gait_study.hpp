@@ -41,6 +41,10 @@ struct GaitStudy {
   /// Empty: the cold start. Otherwise a half_cycle.sto of an earlier solve
   /// (interpolated onto this mesh).
   std::string initialGuess;
+  /// "initial_guess_columns": "subset": columns of the guess that name no
+  /// state or control of this model are left out with a warning (a warm
+  /// start from a variant with more muscles or motors), instead of refused.
+  bool guessMayHaveExtraColumns = false;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
   /// The half cycle mirrors one side onto the other: each left-right
