@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,8 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/model_variant.hpp"
+#include "predgait/gait/study.hpp"
+#include "predgait/gait/study_runner.hpp"
 #include "predgait/model/model_locator.hpp"
 
 namespace predgait::gait {
@@ -205,36 +208,45 @@ std::string modelVariantFile(const std::string& folder, const std::string& name)
 
 namespace {
 
-const char* kMaxSpeedHelp =
-    "  --out DIR       output folder (default %s)\n"
+const char* kSpeedLadderHelp =
+    "  --out DIR       study folder (default %s)\n"
     "  --start V       first speed, m/s (default %g; --speed is the same)\n"
     "  --step V        speed increment, m/s (default %g)\n"
-    "  --limit V       stop here even if still converging, m/s (default %g)\n"
+    "  --limit V       no speed above this, m/s (default %g)\n"
     "  --intervals N   mesh intervals of the half cycle (default %d)\n"
-    "  --max-iter N    Ipopt iterations allowed per speed (default 10000, the framework's)\n"
-    "  --threads N     evaluation threads (default: one per core)\n"
-    "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n"
-    "  --quiet         no progress lines\n";
+    "  --max-iter N    Ipopt iterations allowed per speed (default %d)\n"
+    "  --threads N     evaluation threads of each solve (default: the problem's)\n"
+    "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n";
 
-std::string maxSpeedUsage(const MaxSpeedCommand& c) {
+std::string speedLadderUsage(const SpeedLadderCommand& c) {
   char text[2048];
-  std::snprintf(text, sizeof text, kMaxSpeedHelp, c.defaultOut.c_str(), c.study.problem.targetSpeed, c.step, c.limit,
-                c.study.meshIntervals);
+  std::snprintf(text, sizeof text, kSpeedLadderHelp, c.defaultOut.c_str(), c.start, c.step, c.limit, c.intervals,
+                c.maxIter);
   std::string out = "usage: " + c.program + " [options]\n\nThe maximum-speed search of Bishop et al. 2021 (they found " +
-                    c.reference + "): the target speed rises by --step per solve, each warm-started from the\n"
-                    "last converged speed, until a speed does not converge" +
-                    (c.stopReason ? " or fails the model's criterion" : "") + ".\n\noptions:\n" + text;
+                    c.reference + ")\nas a study ladder (docs/studies.md): the target speed rises by --step per run, each warm-started\n"
+                    "from the last converged one, until a speed does not converge" +
+                    (c.stopDescription.empty() ? "" : "\nor " + c.stopDescription) +
+                    ".\nThe answer and every step go to DIR/results.csv and results.json; rerunning the same "
+                    "command resumes.\n\noptions:\n" + text;
   if (!c.variantFolder.empty())
     out += "  --variant NAME  a model variant of " + c.variantFolder + " (" + variantNames(c.variantFolder) + ")\n";
   return out;
 }
 
+// The predgait program: beside this one (an install's bin/) or one folder
+// up (the build tree's examples/).
+std::string predgaitProgram() {
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+  for (const std::filesystem::path& p : {self.parent_path() / "predgait", self.parent_path().parent_path() / "predgait"})
+    if (::access(p.c_str(), X_OK) == 0) return p.string();
+  throw Error("cannot find the predgait program beside " + self.string());
+}
+
 }  // namespace
 
-int runMaxSpeedCommand(MaxSpeedCommand c, int argc, char** argv) {
-  if (!loadProblemFile(c.program, c.problemFile, c.study)) return 1;
-  std::string out = c.defaultOut;
-  std::string lastGuess = c.study.initialGuess;
+int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
+  std::string out = c.defaultOut, guess, variant;
+  int threads = -1;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -243,59 +255,45 @@ int runMaxSpeedCommand(MaxSpeedCommand c, int argc, char** argv) {
         return argv[++i];
       };
       if (a == "--help" || a == "-h") {
-        std::cout << maxSpeedUsage(c);
+        std::cout << speedLadderUsage(c);
         return 0;
       } else if (a == "--out") out = value();
-      else if (a == "--start" || a == "--speed") c.study.problem.targetSpeed = parseNumber(a, value());
+      else if (a == "--start" || a == "--speed") c.start = parseNumber(a, value());
       else if (a == "--step") c.step = parseNumber(a, value());
       else if (a == "--limit") c.limit = parseNumber(a, value());
-      else if (a == "--guess") lastGuess = value();
-      else if (!commonOption(a, value, c.study, c.variantFolder)) throw Error("unknown option " + a);
+      else if (a == "--intervals") c.intervals = parseWholeNumber(a, value());
+      else if (a == "--max-iter") c.maxIter = parseWholeNumber(a, value());
+      else if (a == "--threads") threads = parseWholeNumber(a, value());
+      else if (a == "--guess") guess = std::filesystem::absolute(value()).string();
+      else if (a == "--variant" && !c.variantFolder.empty()) variant = modelVariantFile(c.variantFolder, value());
+      else throw Error("unknown option " + a);
     }
-    if (!(c.study.problem.targetSpeed > 0.0) || !(c.step > 0.0)) throw Error("--start and --step must be positive");
-    checkCommonOptions(c.study);
+    if (!(c.start > 0.0) || !(c.step > 0.0)) throw Error("--start and --step must be positive");
   } catch (const std::exception& e) {
-    std::cerr << c.program << ": " << e.what() << "\n" << maxSpeedUsage(c);
+    std::cerr << c.program << ": " << e.what() << "\n" << speedLadderUsage(c);
     return 2;
   }
-  nlohmann::json steps = nlohmann::json::array();
-  double maxSpeed = 0.0;
-  const double start = c.study.problem.targetSpeed;
-  auto report = [&]() {
-    writeFileAtomically(out + "/max_speed.json", nlohmann::json({{"max_speed", maxSpeed}, {"steps", steps}}).dump(2) + "\n");
-  };
   try {
-    std::filesystem::create_directories(out);
-    for (int k = 0;; ++k) {
-      const double v = start + k * c.step;
-      if (v > c.limit + 1e-9) break;
-      char name[32];
-      std::snprintf(name, sizeof name, "speed_%.2f", v);
-      c.study.problem.targetSpeed = v;
-      c.study.initialGuess = lastGuess;
-      std::cerr << c.program << ": " << v << " m/s (" << (lastGuess.empty() ? "cold start" : "warm start") << ")\n";
-      const GaitSolution s = runGaitStudy(c.study, out + "/" + name, std::cerr);
-      const std::string stop = !s.solve.converged ? "did not converge" : c.stopReason ? c.stopReason(s) : "";
-      nlohmann::json step = {{"speed", v}, {"converged", s.solve.converged}, {"status", s.solve.status},
-                             {"iterations", s.solve.iterations}, {"solve_time_s", s.solve.solveSeconds},
-                             {"duty_factor", s.metrics.dutyFactor}, {"stride_length", s.metrics.strideLength},
-                             {"peak_vertical_grf_bw", s.metrics.peakVerticalGrfBw}};
-      if (s.metrics.mtpMotorMidstance) step["mtp_motor_share_midstance"] = s.metrics.mtpMotorMidstance->share;
-      if (!stop.empty()) step["stop_reason"] = stop;
-      steps.push_back(step);
-      if (!stop.empty()) break;
-      maxSpeed = v;
-      lastGuess = out + "/" + name + "/half_cycle.sto";
-      report();
-    }
-    report();
+    // Every option is a problem-file key of the study's `set`; the study
+    // file's own checks (docs/studies.md) refuse what the options got wrong.
+    nlohmann::json set = {{"speed", c.start}, {"mesh.intervals", c.intervals}, {"ipopt.max_iter", c.maxIter}};
+    if (threads >= 0) set["threads"] = threads;
+    if (!guess.empty()) set["initial_guess"] = guess;
+    if (!variant.empty()) set["model_variant"] = variant;
+    nlohmann::json ladder = {{"key", "speed"}, {"start", c.start}, {"step", c.step}, {"until", std::max(c.limit, c.start)}};
+    if (!c.stopIfJson.empty()) ladder["stop_if"] = nlohmann::json::parse(c.stopIfJson);
+    const nlohmann::json study = {
+        {"problem", c.problemFile.empty() ? nlohmann::json::parse(c.problemJson) : nlohmann::json(findModelFile(c.problemFile))},
+        {"set", set},
+        {"ladder", ladder}};
+    StudyRunnerOptions options;
+    options.binary = predgaitProgram();
+    options.terminal = ::isatty(2) != 0;
+    return runStudy(readStudyText(study.dump(), c.program, "."), out, options, std::cerr);
   } catch (const Error& e) {
     std::cerr << c.program << ": " << e.what() << "\n";
     return 1;
   }
-  std::cout << c.program << ": maximum speed " << maxSpeed << " m/s (" << c.reference << "); steps in " << out
-            << "/max_speed.json\n";
-  return maxSpeed > 0.0 ? 0 : 1;
 }
 
 }  // namespace predgait::gait

@@ -30,28 +30,35 @@ struct StudyCommand {
 /// variantFolder), --quiet, --help.
 int runStudyCommand(StudyCommand command, int argc, char** argv);
 
-/// The seed study's maximum-speed search: from a start speed, +step per
-/// solve, each warm-started from the last converged speed, until a speed
-/// does not converge or `stopReason` names a reason to stop (it sees each
-/// converged solution); the maximum is the last speed that passed. Each
-/// speed's outputs go to OUT/speed_<v>/ and OUT/max_speed.json lists every
-/// step (speed, converged, status, iterations, solve time, duty factor,
-/// stride length, peak vertical GRF, the MTP motor share where the model
-/// has one, the stop reason) and the maximum.
-struct MaxSpeedCommand {
+/// The maximum-speed search of Bishop et al. 2021 as a study ladder
+/// (docs/studies.md): from a start speed the target speed rises by a step
+/// per run, each warm-started from the last converged run, until a run does
+/// not converge, trips a `stop_if` rule or passes the limit; the answer is
+/// the last speed that passed. The study folder OUT holds runs/speed_<v>/,
+/// results.csv, results.json (with the answer) and plot.svg; rerunning the
+/// same command resumes. The runs are solved by the predgait program beside
+/// the calling one (an install's bin/) or one folder up (the build tree).
+struct SpeedLadderCommand {
   std::string program, defaultOut;
-  std::string reference;  ///< what the report compares with ("seed study: 3.4 m/s")
-  GaitStudy study;        ///< targetSpeed is the start speed
-  std::string problemFile;  ///< as StudyCommand's
-  double step = 0.05, limit = 8.0;
-  std::function<std::string(const GaitSolution&)> stopReason;
-  std::string variantFolder;  ///< as StudyCommand's
+  std::string reference;  ///< the published answer, for --help ("3.4 m/s")
+  /// The problem: a shipped problem file (e.g. "coelophysis/coelophysis_run.json")
+  /// or, if that is empty, this problem-file JSON object.
+  std::string problemFile;
+  std::string problemJson;
+  double start = 1.0, step = 0.05, limit = 8.0;
+  int intervals = 50, maxIter = 10000;
+  /// The ladder's stop rules beyond non-convergence, a JSON object
+  /// (`{"mtp_motor_share_midstance": {">": 0.5}}`); empty: none.
+  std::string stopIfJson;
+  std::string stopDescription;  ///< what the rules mean, for --help
+  std::string variantFolder;    ///< as StudyCommand's: offers --variant NAME
 };
 
 /// Options: --out DIR, --start V (or --speed V), --step V, --limit V,
-/// --intervals N, --max-iter N, --threads N, --guess FILE, --variant NAME,
-/// --quiet, --help. Exit 0 if some speed converged, 1 if none, 2 bad usage.
-int runMaxSpeedCommand(MaxSpeedCommand command, int argc, char** argv);
+/// --intervals N, --max-iter N, --threads N, --guess FILE, --variant NAME
+/// (with a variantFolder), --help. Exit: the study runner's (0 every run
+/// done, 1 a run failed or the study is incomplete, 130 stopped), 2 bad usage.
+int runSpeedLadderCommand(SpeedLadderCommand command, int argc, char** argv);
 
 /// The edits of model-variant file NAME.json in `folder` (a shipped models
 /// folder), '-' in NAME read as '_'; predgait::Error naming the variant and
