@@ -83,6 +83,26 @@ std::string usage(const StudyCommand& c) {
   return os.str();
 }
 
+// Hands every argument to `handle` with a function that takes the option's
+// value (the next argument; an error if there is none). --help and -h
+// print `help` instead and return false.
+using OptionValue = std::function<std::string()>;
+bool forEachOption(int argc, char** argv, const std::string& help,
+                   const std::function<void(const std::string&, const OptionValue&)>& handle) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << help;
+      return false;
+    }
+    handle(a, [&]() -> std::string {
+      if (i + 1 >= argc) throw Error(a + " needs a value");
+      return argv[++i];
+    });
+  }
+  return true;
+}
+
 void checkCommonOptions(const GaitStudy& study) {
   if (study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
   if (study.threads < 0 || study.threads > ThreadPool::kMaxThreads)
@@ -129,16 +149,8 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
   std::string out = c.defaultOut;
   ResultsFolderOptions results;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw Error(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::cout << usage(c);
-        return 0;
-      } else if (a == "--out") {
+    const bool run = forEachOption(argc, argv, usage(c), [&](const std::string& a, const OptionValue& value) {
+      if (a == "--out") {
         out = value();
       } else if (a == "--speed") {
         c.study.problem.targetSpeed = parseNumber(a, value());
@@ -169,7 +181,8 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
       } else {
         throw Error("unknown option " + a);
       }
-    }
+    });
+    if (!run) return 0;
     if (!(c.study.problem.targetSpeed > 0.0)) throw Error("--speed must be positive");
     checkCommonOptions(c.study);
     for (const int n : c.study.meshContinuation)
@@ -248,16 +261,8 @@ int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
   std::string out = c.defaultOut, guess, variant;
   int threads = -1;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw Error(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::cout << speedLadderUsage(c);
-        return 0;
-      } else if (a == "--out") out = value();
+    const bool run = forEachOption(argc, argv, speedLadderUsage(c), [&](const std::string& a, const OptionValue& value) {
+      if (a == "--out") out = value();
       else if (a == "--start" || a == "--speed") c.start = parseNumber(a, value());
       else if (a == "--step") c.step = parseNumber(a, value());
       else if (a == "--limit") c.limit = parseNumber(a, value());
@@ -267,7 +272,8 @@ int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
       else if (a == "--guess") guess = std::filesystem::absolute(value()).string();
       else if (a == "--variant" && !c.variantFolder.empty()) variant = modelVariantFile(c.variantFolder, value());
       else throw Error("unknown option " + a);
-    }
+    });
+    if (!run) return 0;
     if (!(c.start > 0.0) || !(c.step > 0.0)) throw Error("--start and --step must be positive");
   } catch (const std::exception& e) {
     std::cerr << c.program << ": " << e.what() << "\n" << speedLadderUsage(c);
