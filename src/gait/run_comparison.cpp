@@ -52,6 +52,25 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
+// Segment angular momenta about one axis, from angular_momentum.sto's
+// columns "<segment>_<axis>" besides "total_<axis>", and their PC1.
+MomentumAxis segmentMomenta(const RunResults& run, char axis, int n) {
+  MomentumAxis m;
+  m.axis = axis;
+  const std::string tail = std::string("_") + axis;
+  for (const std::string& col : run.angularMomentum.columns)
+    if (endsWith(col, tail) && col != "total" + tail) m.segments.push_back(col.substr(0, col.size() - 2));
+  if (m.segments.empty()) throw Error("run " + run.name + ": angular_momentum has no segment columns for " + axis);
+  m.segmentHistory.resize(n, static_cast<Eigen::Index>(m.segments.size()));
+  for (size_t s = 0; s < m.segments.size(); ++s)
+    m.segmentHistory.col(s) = cycleColumn(run.angularMomentum, m.segments[s] + tail, run.name, n);
+  m.total = cycleColumn(run.angularMomentum, "total" + tail, run.name, n);
+  const analysis::PrincipalComponents pc = analysis::principalComponents(m.segmentHistory);
+  m.pc1Loadings = pc.loadings.col(0);
+  m.pc1VarianceExplained = pc.varianceExplained[0];
+  return m;
+}
+
 }  // namespace
 
 RunResults readRunResults(const std::string& name, const std::string& folder) {
@@ -125,21 +144,18 @@ RunComparison compareRun(const RunResults& run, const RunResults& reference, con
   c.meanActivation /= count;
   c.meanActivationOverCycle = c.meanActivation.mean();
 
-  // Segment angular momenta: columns "<segment>_<axis>" besides "total_<axis>".
   for (char axis : settings.momentumAxes) {
-    MomentumAxis m;
-    m.axis = axis;
-    const std::string tail = std::string("_") + axis;
-    for (const std::string& col : run.angularMomentum.columns)
-      if (endsWith(col, tail) && col != "total" + tail) m.segments.push_back(col.substr(0, col.size() - 2));
-    if (m.segments.empty()) throw Error("run " + run.name + ": angular_momentum has no segment columns for " + axis);
-    m.segmentHistory.resize(n, static_cast<Eigen::Index>(m.segments.size()));
-    for (size_t s = 0; s < m.segments.size(); ++s)
-      m.segmentHistory.col(s) = cycleColumn(run.angularMomentum, m.segments[s] + tail, run.name, n);
-    m.total = cycleColumn(run.angularMomentum, "total" + tail, run.name, n);
-    const analysis::PrincipalComponents pc = analysis::principalComponents(m.segmentHistory);
-    m.pc1Loadings = pc.loadings.col(0);
-    m.pc1VarianceExplained = pc.varianceExplained[0];
+    MomentumAxis m = segmentMomenta(run, axis, n);
+    // PC1 signed to agree with the reference run's over the segments both
+    // have, so that a segment's loading reads the same way in every row
+    // (the PCA's own sign follows each run's largest loading).
+    const MomentumAxis ref = segmentMomenta(reference, axis, n);
+    double agreement = 0.0;
+    for (size_t s = 0; s < m.segments.size(); ++s) {
+      const auto it = std::find(ref.segments.begin(), ref.segments.end(), m.segments[s]);
+      if (it != ref.segments.end()) agreement += m.pc1Loadings[s] * ref.pc1Loadings[it - ref.segments.begin()];
+    }
+    if (agreement < 0.0) m.pc1Loadings = -m.pc1Loadings;
     c.momentum.push_back(std::move(m));
   }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "predgait/analysis/principal_components.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/gait/run_comparison.hpp"
@@ -113,6 +114,23 @@ TEST(RunComparison, SyntheticRunsHaveTheirKnownMeasures) {
   EXPECT_NEAR(c.coordinateRmsd[1].second, d, 0.05);
   ASSERT_EQ(c.groundReactionRmsd.size(), 2u);  // forces only, no centre of pressure
   EXPECT_NEAR(c.groundReactionRmsd[1].second, 0.0, 1e-9);
+}
+
+// A tail swinging more than the legs makes the tail PC1's largest loading,
+// which flips the PCA's own sign; the comparison signs every run's PC1 to
+// agree with the reference's, so the legs stay positive in both rows.
+TEST(RunComparison, Pc1LoadingsAreSignedToAgreeWithTheReference) {
+  const gait::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
+  const gait::RunResults heavyTail = syntheticRun("heavy_tail", 0.5, 0.1, 1.5, 10.0);
+  const gait::RunComparison c = gait::compareRun(heavyTail, nominal, settings());
+  const gait::MomentumAxis& m = c.momentum.at(0);
+  EXPECT_GT(m.pc1Loadings[0], 0.0) << "legs, as in the reference";
+  EXPECT_LT(m.pc1Loadings[1], 0.0) << "the tail against them";
+  EXPECT_NEAR(m.pc1Loadings[1] / m.pc1Loadings[0], -1.5, 1e-3);
+  // Without the alignment the PCA would have made the tail's loading positive.
+  EXPECT_GT(analysis::principalComponents(m.segmentHistory).loadings(1, 0), 0.0);
+  const gait::RunComparison self = gait::compareRun(heavyTail, heavyTail, settings());
+  EXPECT_GT(self.momentum.at(0).pc1Loadings[1], 0.0) << "against itself the PCA's own sign stands";
 }
 
 TEST(RunComparison, AbsentCoordinatesAreAbsentMeasuresAndAMissingColumnIsNamed) {
