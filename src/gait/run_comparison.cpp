@@ -310,6 +310,7 @@ void writeRunComparisonReport(const std::vector<RunComparison>& runs, const std:
     }
     map.minValue = -1.0;
     map.maxValue = 1.0;
+    map.diverging = true;
     write(basename + "_pc1_" + H + ".svg", svg::renderHeatMap(map));
     figures.push_back(basename + "_pc1_" + H + ".svg");
   }

@@ -137,9 +137,16 @@ std::string renderHeatMap(const HeatMap& map, int width) {
      << escape(map.title) << "</text>\n";
   const double span = map.maxValue - map.minValue > 0 ? map.maxValue - map.minValue : 1.0;
   auto color = [&](double v) {
-    // White (low) to dark red (high).
     const double t = std::clamp((v - map.minValue) / span, 0.0, 1.0);
-    const int r = static_cast<int>(255 - 100 * t), g = static_cast<int>(255 - 245 * t), b = static_cast<int>(255 - 245 * t);
+    int r = static_cast<int>(255 - 100 * t), g = static_cast<int>(255 - 245 * t), b = static_cast<int>(255 - 245 * t);
+    if (map.diverging) {
+      // Dark blue (min) through white (the middle) to dark red (max).
+      const double u = std::abs(2.0 * t - 1.0);
+      const int fade = static_cast<int>(255 - 245 * u), deep = static_cast<int>(255 - 100 * u);
+      r = t >= 0.5 ? deep : fade;
+      g = fade;
+      b = t >= 0.5 ? fade : deep;
+    }
     std::ostringstream c;
     c << "rgb(" << r << "," << g << "," << b << ")";
     return c.str();

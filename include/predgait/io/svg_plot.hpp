@@ -32,6 +32,9 @@ struct HeatMap {
   Eigen::VectorXd x;        ///< column positions (e.g. % gait cycle)
   Eigen::MatrixXd values;   ///< rows x x.size()
   double minValue = 0.0, maxValue = 1.0;
+  /// Colours: white (min) to dark red (max); diverging: dark blue (min),
+  /// white (midway), dark red (max), for signed values such as loadings.
+  bool diverging = false;
   /// Set for a table of named columns (e.g. one per coordinate): drawn under
   /// the columns instead of numeric ticks of x.
   std::vector<std::string> columnLabels;
