@@ -363,6 +363,29 @@ void GaitProblem::declareBoundary() {
   b.add(boundarySpeedRow_, endXf(qState(forward_)));
   b.add(boundarySpeedRow_, endX0(qState(forward_)));
   b.add(boundarySpeedRow_, endT());
+
+  // ∇²Φ for the exact Hessian: Φ = Σ w_k I_k / divisor is linear in I, so
+  // only I × (distance or T) and the divisors' own second derivatives.
+  ocp::Sparsity phi;
+  const int x0 = endX0(qState(forward_)), xf = endXf(qState(forward_));
+  bool byDistance = false, byDuration = false;
+  for (int k = 0; k < numGoals(); ++k) {
+    if (goals_[k]->divideBy == DivideBy::Distance) {
+      phi.add(endI(k), x0);
+      phi.add(endI(k), xf);
+      byDistance = true;
+    } else if (goals_[k]->divideBy == DivideBy::Duration) {
+      phi.add(endI(k), endT());
+      byDuration = true;
+    }
+  }
+  if (byDistance) {
+    phi.add(x0, x0);
+    phi.add(xf, x0);
+    phi.add(xf, xf);
+  }
+  if (byDuration) phi.add(endT(), endT());
+  setObjectiveHessianSparsity(std::move(phi));
 }
 
 std::unique_ptr<ocp::Workspace> GaitProblem::createWorkspace() const {

@@ -215,6 +215,14 @@ void Problem::validate() const {
   checkPattern(gSparsity_, numPathConstraints(), numNodeColumns(), "path constraint");
   checkPattern(LSparsity_, numIntegrals(), numNodeColumns(), "integrand");
   checkPattern(bSparsity_, numBoundaryConstraints(), endT() + 1, "boundary constraint");
+  if (phiHessian_) {
+    checkPattern(*phiHessian_, numEndpointColumns(), numEndpointColumns(), "objective Hessian");
+    for (int k = 0; k < phiHessian_->size(); ++k)
+      if (phiHessian_->rows()[k] < phiHessian_->cols()[k])
+        throw Error("objective Hessian sparsity: entry " + std::to_string(k) + " (" +
+                    std::to_string(phiHessian_->rows()[k]) + ", " + std::to_string(phiHessian_->cols()[k]) +
+                    ") lies above the diagonal (declare the lower triangle, row >= column)");
+  }
 }
 
 }  // namespace predgait::ocp

@@ -147,4 +147,98 @@ DerivativeCheckReport checkDerivatives(Nlp& nlp, const Eigen::VectorXd& z, const
   return report;
 }
 
+std::string HessianCheckReport::describe() const {
+  std::ostringstream ss;
+  ss.precision(3);
+  ss << "hessian check (" << nonzeros << " declared lower-triangle entries, " << columnGroups << " column groups, "
+     << gradientEvaluations << " Lagrangian-gradient evaluations, " << std::fixed << seconds << " s)\n"
+     << std::defaultfloat;
+  ss << "  hessian: max error " << std::scientific << worst.maxError;
+  if (worst.worstRow >= 0)
+    ss << " at " << worstRowName << " / " << worstColName << std::defaultfloat << " (exact " << worst.analytic
+       << ", central difference " << worst.numeric << ")";
+  ss << "\n";
+  if (undeclaredCount > 0) {
+    ss << "  " << undeclaredCount << " nonzero(s) missing from the declared Hessian pattern:\n";
+    for (const auto& e : undeclared) ss << "    " << entryLine(e) << "\n";
+  }
+  if (!errors.empty()) {
+    ss << "  hessian entries above tolerance:\n";
+    for (const auto& e : errors) ss << "    " << entryLine(e) << "\n";
+  }
+  return ss.str();
+}
+
+HessianCheckReport checkHessian(Nlp& nlp, const Eigen::VectorXd& z, double objectiveFactor,
+                                const Eigen::VectorXd& multipliers, const DerivativeCheckOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = nlp.numVariables(), m = nlp.numConstraints();
+  if (!nlp.providesHessian()) throw Error("hessian check: this NLP provides no Hessian of the Lagrangian");
+  if (z.size() != n || multipliers.size() != m)
+    throw Error("hessian check: the point has " + std::to_string(z.size()) + " entries and the multipliers " +
+                std::to_string(multipliers.size()) + ", the NLP " + std::to_string(n) + " variables and " +
+                std::to_string(m) + " constraints");
+  const std::vector<int>& hr = nlp.hessianRows();
+  const std::vector<int>& hc = nlp.hessianCols();
+  std::vector<double> lower(hr.size());
+  nlp.hessian(z.data(), objectiveFactor, multipliers.data(), lower.data());
+  // The symmetric pattern: every off-diagonal entry in both triangles.
+  numdiff::SparsePattern pattern;
+  pattern.numRows = n;
+  pattern.numCols = n;
+  std::vector<double> analytic;
+    for (std::size_t k = 0; k < hr.size(); ++k) {
+    pattern.rows.push_back(hr[k]);
+    pattern.cols.push_back(hc[k]);
+    analytic.push_back(lower[k]);
+    if (hr[k] != hc[k]) {
+      pattern.rows.push_back(hc[k]);
+      pattern.cols.push_back(hr[k]);
+      analytic.push_back(lower[k]);
+    }
+  }
+  const std::vector<int>& jr = nlp.jacobianRows();
+  const std::vector<int>& jc = nlp.jacobianCols();
+  std::vector<double> jac(jr.size());
+  const numdiff::VectorFunction gradientOfLagrangian = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd out(n);
+    nlp.gradient(at.data(), out.data());
+    out *= objectiveFactor;
+    nlp.jacobian(at.data(), jac.data());
+    for (std::size_t k = 0; k < jr.size(); ++k) out[jc[k]] += jac[k] * multipliers[jr[k]];
+    return out;
+  };
+  const numdiff::SparseJacobianCheck check = numdiff::checkSparseJacobian(
+      gradientOfLagrangian, z, pattern, analytic, options.floor, options.relativeStep, options.tolerance,
+      options.tolerance);
+  HessianCheckReport report;
+  report.worst = check.worst;
+  report.nonzeros = static_cast<int>(hr.size());
+  report.columnGroups = check.groups;
+  report.gradientEvaluations = check.evaluations;
+  if (check.worst.worstRow >= 0) report.worstRowName = nlp.variableName(static_cast<int>(check.worst.worstRow));
+  report.worstColName =
+      check.worst.worstCol >= 0 ? nlp.variableName(static_cast<int>(check.worst.worstCol)) : "(column not isolated)";
+  for (std::size_t k = 0; k < analytic.size(); ++k) {
+    const double err = numdiff::entryError(analytic[k], check.numeric[k], options.floor);
+    if (err > options.tolerance && pattern.rows[k] >= pattern.cols[k])
+      report.errors.push_back({pattern.rows[k], pattern.cols[k], analytic[k], check.numeric[k], err, "", ""});
+  }
+  sortAndCap(report.errors, options.maxListed);
+  for (auto& e : report.errors) {
+    e.rowName = nlp.variableName(e.row);
+    e.colName = nlp.variableName(e.col);
+  }
+  report.undeclaredCount = static_cast<int>(check.undeclared.size());
+  for (const auto& u : check.undeclared)
+    report.undeclared.push_back({u.row, u.col, 0.0, u.value, numdiff::entryError(0.0, u.value, options.floor), "", ""});
+  sortAndCap(report.undeclared, options.maxListed);
+  for (auto& e : report.undeclared) {
+    e.rowName = nlp.variableName(e.row);
+    if (e.col >= 0) e.colName = nlp.variableName(e.col);
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
 }  // namespace predgait::solver

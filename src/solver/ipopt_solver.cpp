@@ -215,6 +215,7 @@ struct Context {
   bool finalized = false;
   bool stopRequested = false;
   int progressInterval = 10;
+  bool exactHessian = false;  // hessian_approximation exact: eval_h from the NLP
   std::ostream* progress = nullptr;
   const std::function<bool(const IterationInfo&)>* callback = nullptr;
 };
@@ -228,7 +229,7 @@ public:
     n = c_.nlp->numVariables();
     m = c_.nlp->numConstraints();
     nnz_jac_g = c_.nlp->numJacobianNonzeros();
-    nnz_h_lag = 0;
+    nnz_h_lag = c_.exactHessian ? c_.nlp->numHessianNonzeros() : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -292,6 +293,25 @@ public:
     }
     ++c_.result.jacobianEvaluations;
     return timed([&] { c_.nlp->jacobian(x, values); });
+  }
+
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
+              Ipopt::Number* values) override {
+    if (!values) {
+      const auto& r = c_.nlp->hessianRows();
+      const auto& col = c_.nlp->hessianCols();
+      for (Ipopt::Index k = 0; k < nele_hess; ++k) {
+        iRow[k] = r[k];
+        jCol[k] = col[k];
+      }
+      return true;
+    }
+    ++c_.result.hessianEvaluations;
+    const auto t = Clock::now();
+    const bool ok = timed([&] { c_.nlp->hessian(x, obj_factor, lambda, values); });
+    c_.result.hessianSeconds += secondsSince(t);
+    return ok;
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
@@ -569,6 +589,12 @@ SolveResult IpoptSolver::solve(Nlp& nlp, const Eigen::VectorXd& start) {
   ctx.progress = progress_ ? progress_ : &std::cerr;
   ctx.callback = &callback_;
   ctx.t0 = Clock::now();
+
+  // The exact Hessian when asked for: the NLP must provide one.
+  for (const Option& o : options_)
+    if (o.name == "hessian_approximation") ctx.exactHessian = o.text == "exact";
+  if (ctx.exactHessian && !nlp.providesHessian())
+    throw Error("ipopt: hessian_approximation exact was asked for, but this NLP provides no Hessian of the Lagrangian");
 
   makeOrderingDeterministic();
   HeapKeeper heap(keepHeap_);

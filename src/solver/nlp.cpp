@@ -2,7 +2,20 @@
 
 #include <vector>
 
+#include "predgait/core/error.hpp"
+
 namespace predgait::solver {
+
+const std::vector<int>& Nlp::hessianRows() const {
+  static const std::vector<int> none;
+  return none;
+}
+
+const std::vector<int>& Nlp::hessianCols() const { return hessianRows(); }
+
+void Nlp::hessian(const double*, double, const double*, double*) {
+  throw Error("this NLP provides no Hessian of the Lagrangian");
+}
 
 std::string Nlp::variableName(int j) const { return "z[" + std::to_string(j) + "]"; }
 

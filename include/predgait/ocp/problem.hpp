@@ -20,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -157,6 +158,13 @@ public:
   Sparsity& pathSparsity() { return gSparsity_; }
   Sparsity& integrandSparsity() { return LSparsity_; }
   Sparsity& boundarySparsity() { return bSparsity_; }
+  /// Optional, for the exact Hessian of the Lagrangian: the entries of ∇²Φ
+  /// over the endpoint columns [x0 | xf | p | T | I], lower triangle (row >=
+  /// column), each once; an empty pattern declares Φ linear. Undeclared, Φ
+  /// is assumed to couple every pair of endpoint columns (correct for any Φ,
+  /// but a pair of integrals then couples every node with every node).
+  void setObjectiveHessianSparsity(Sparsity pattern) { phiHessian_ = std::move(pattern); }
+  const std::optional<Sparsity>& objectiveHessianSparsity() const { return phiHessian_; }
 
   // ----------------------------------------------------------- queries
   int numStates() const { return static_cast<int>(stateNames_.size()); }
@@ -230,6 +238,7 @@ private:
   std::optional<double> finalTimeScale_;
   double objectiveScale_ = 1.0;
   Sparsity fSparsity_, gSparsity_, LSparsity_, bSparsity_;
+  std::optional<Sparsity> phiHessian_;
 };
 
 }  // namespace predgait::ocp

@@ -9,7 +9,8 @@
 // * Constraints: the collocation defects (each divided by its state's
 //   scale), the path constraints at every collocation node and the
 //   boundary constraints, each divided by its scale (1 unless overridden).
-// * The Jacobian pattern is assembled once, by construction; evaluation
+// * The Jacobian pattern is assembled once, by construction (the Hessian
+//   of the Lagrangian's too, on first use); evaluation
 //   fills values in place, node by node on a thread pool, with every
 //   reduction over nodes done serially in node order, so results are
 //   bit-identical whatever the thread count.
@@ -74,6 +75,13 @@ public:
   void gradient(const double* z, double* grad) override;
   void constraints(const double* z, double* g) override;
   void jacobian(const double* z, double* values) override;
+  /// The Hessian of the Lagrangian (docs/optimal-control.md, "Hessian of the
+  /// Lagrangian"): exact where the transcription is linear or its terms come
+  /// from first derivatives, central differences of the problem's exact
+  /// Jacobians elsewhere. The pattern is built on the first call.
+  const std::vector<int>& hessianRows() const override;
+  const std::vector<int>& hessianCols() const override;
+  void hessian(const double* z, double objectiveFactor, const double* multipliers, double* values) override;
   /// "x[name] node 12", "u[name] node 3", "p[name]", "T".
   std::string variableName(int j) const override;
   /// "defect x[name] interval 7 point 2" (Radau) / "defect x[name] interval 7"

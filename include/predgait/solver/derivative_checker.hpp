@@ -53,6 +53,30 @@ struct DerivativeCheckReport {
   std::string describe() const;
 };
 
+/// The Hessian of the Lagrangian against central differences of the exact
+/// gradient of the Lagrangian, objectiveFactor ∇f + Jᵀ multipliers, at z
+/// (numdiff's sparse check on the symmetric pattern): declared entries
+/// erring by more than the tolerance, and nonzeros outside the declared
+/// pattern, are named as for the Jacobian.
+struct HessianCheckReport {
+  numdiff::JacobianComparison worst;  ///< over declared entries and missing nonzeros
+  std::string worstRowName, worstColName;
+  std::vector<DerivativeCheckEntry> errors;      ///< declared entries above tolerance (capped)
+  std::vector<DerivativeCheckEntry> undeclared;  ///< nonzeros outside the pattern (capped)
+  int undeclaredCount = 0;
+  int nonzeros = 0;      ///< declared lower-triangle entries
+  int columnGroups = 0;  ///< groups of the grouped pass
+  int gradientEvaluations = 0;
+  double seconds = 0.0;
+  bool passed(double tolerance) const { return worst.maxError <= tolerance && undeclaredCount == 0; }
+  std::string describe() const;
+};
+
+/// Throws predgait::Error if the NLP provides no Hessian or the multipliers
+/// do not match its constraints. Options: relativeStep, floor, tolerance, maxListed.
+HessianCheckReport checkHessian(Nlp& nlp, const Eigen::VectorXd& z, double objectiveFactor,
+                                const Eigen::VectorXd& multipliers, const DerivativeCheckOptions& options = {});
+
 DerivativeCheckReport checkDerivatives(Nlp& nlp, const DerivativeCheckOptions& options = {});
 DerivativeCheckReport checkDerivatives(Nlp& nlp, const Eigen::VectorXd& z, const DerivativeCheckOptions& options = {});
 

@@ -3,7 +3,8 @@
 // of this interface; the adapter lives in ipopt_solver.cpp.
 //
 // Defaults (the reference framework's): linear_solver mumps,
-// hessian_approximation limited-memory, mu_strategy adaptive, tol 1e-4,
+// hessian_approximation limited-memory (`exact` uses the NLP's Hessian of
+// the Lagrangian, Nlp::hessian, and needs an NLP that provides one), mu_strategy adaptive, tol 1e-4,
 // max_iter 10000; Ipopt's own console output off (print_level 0, no
 // banner) because the solver prints its own progress line. Any Ipopt
 // option can be overridden by name.
@@ -72,6 +73,10 @@ struct SolveResult {
   double evaluationSeconds = 0.0;  ///< inside the NLP's evaluations
   double ipoptSeconds = 0.0;       ///< the rest: Ipopt itself (mostly the KKT factorisation)
   int objectiveEvaluations = 0, gradientEvaluations = 0, constraintEvaluations = 0, jacobianEvaluations = 0;
+  /// With hessian_approximation exact: Hessian evaluations and their wall
+  /// seconds (part of evaluationSeconds).
+  int hessianEvaluations = 0;
+  double hessianSeconds = 0.0;
   /// The final primal point (the last iterate when the solve failed or was
   /// stopped) and, where Ipopt reported them, the multipliers of the
   /// constraints and of the lower and upper variable bounds (NLP units).

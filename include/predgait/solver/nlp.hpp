@@ -4,7 +4,9 @@
 //   minimise f(z)  subject to  g_lo ≤ g(z) ≤ g_hi,  z_lo ≤ z ≤ z_hi,
 //
 // with an exact gradient and an exact sparse constraint Jacobian whose
-// pattern is fixed for the NLP's life. The solver adapter and the
+// pattern is fixed for the NLP's life, and optionally the Hessian of the
+// Lagrangian σ ∇²f + Σ λ_i ∇²g_i (lower triangle, pattern also fixed).
+// The solver adapter and the
 // derivative checker work on this interface only; ocp::Transcription is the
 // implementation predgait ships.
 #include <string>
@@ -35,6 +37,19 @@ public:
   virtual void constraints(const double* z, double* g) = 0;
   /// Values of the pattern's entries, in pattern order.
   virtual void jacobian(const double* z, double* values) = 0;
+
+  /// The Hessian of the Lagrangian, optional. Its lower-triangle pattern:
+  /// entry k is (hessianRows()[k], hessianCols()[k]) with row >= column, no
+  /// entry twice, fixed for the NLP's life; empty (the default) means the
+  /// NLP provides no Hessian.
+  virtual const std::vector<int>& hessianRows() const;
+  virtual const std::vector<int>& hessianCols() const;
+  bool providesHessian() const { return !hessianRows().empty(); }
+  int numHessianNonzeros() const { return static_cast<int>(hessianRows().size()); }
+  /// Values of the pattern's entries of objectiveFactor ∇²f(z) + Σ_i
+  /// multipliers[i] ∇²g_i(z), in pattern order. The default throws
+  /// predgait::Error (no Hessian).
+  virtual void hessian(const double* z, double objectiveFactor, const double* multipliers, double* values);
 
   /// Human-readable names for reports; the defaults are "z[j]" and "g[i]".
   virtual std::string variableName(int j) const;
