@@ -7,7 +7,10 @@
 // defaults' row of the same problem (wall time and objective).
 //
 //   build/bench/bench_solve [--problems P[:N],...] [--configs C,...]
-//                           [--intervals N] [--threads N] [--list]
+//                           [--intervals N] [--threads N] [--max-cpu S] [--list]
+//
+// --max-cpu S caps every solve at S CPU seconds (Ipopt's max_cpu_time): a
+// candidate that wanders shows as Maximum_CpuTime_Exceeded.
 //
 // Default problems: tinamou-hill:10, tinamou-simple:10, planar-walker:25
 // and opensim-2d:25 (skipped when $PREDGAIT_REFERENCE_DATA, default
@@ -117,6 +120,20 @@ std::vector<Config> configs() {
   opt("mumps-mem-100", "mumps_mem_percent 100 (default 1000)", {{"mumps_mem_percent", "100"}});
   opt("bound-push-1e-4", "bound_push and bound_frac 1e-4 (default 1e-2)",
       {{"bound_push", "1e-4"}, {"bound_frac", "1e-4"}});
+  // The exact Hessian of the Lagrangian (ocp::Transcription::hessian) and
+  // inertia-correction / barrier variants of it.
+  const std::pair<std::string, std::string> exact{"hessian_approximation", "exact"};
+  opt("exact-hessian", "hessian_approximation exact (the transcription's Hessian of the Lagrangian)", {exact});
+  opt("exact-perturb-cd", "exact Hessian, perturb_always_cd yes (regularise the constraint block every iteration)",
+      {exact, {"perturb_always_cd", "yes"}});
+  opt("exact-first-pert-1e-2", "exact Hessian, first_hessian_perturbation 1e-2 (default 1e-4)",
+      {exact, {"first_hessian_perturbation", "1e-2"}});
+  opt("exact-first-pert-1e-8", "exact Hessian, first_hessian_perturbation 1e-8", {exact, {"first_hessian_perturbation", "1e-8"}});
+  opt("exact-max-pert-1e10", "exact Hessian, max_hessian_perturbation 1e10 (default 1e20)",
+      {exact, {"max_hessian_perturbation", "1e10"}});
+  opt("exact-mehrotra", "exact Hessian, mehrotra_algorithm yes", {exact, {"mehrotra_algorithm", "yes"}});
+  opt("exact-monotone", "exact Hessian, mu_strategy monotone", {exact, {"mu_strategy", "monotone"}});
+  opt("exact-probing", "exact Hessian, mu_oracle probing", {exact, {"mu_oracle", "probing"}});
   opt("nlp-scaling-none", "nlp_scaling_method none (default gradient-based)", {{"nlp_scaling_method", "none"}});
   opt("mu-init-1e-2", "mu_init 1e-2 (default 0.1)", {{"mu_init", "1e-2"}});
   {
@@ -170,11 +187,16 @@ struct Row {
   double cpu = 0, sys = 0, wall = 0, objective = 0, peak = 0;
   long faults = 0;
   SolveResult::Timing timing;
+  int hessianEvaluations = 0, hessianNonzeros = 0;
+  double hessianSeconds = 0;
   bool converged = false;
 };
 
+double maxCpuSeconds = 0.0;  // --max-cpu: Ipopt's max_cpu_time per solve (0: none)
+
 IpoptSolver solverFor(const Config& config) {
   IpoptSolver ipopt;
+  if (maxCpuSeconds > 0) ipopt.setOption("max_cpu_time", maxCpuSeconds);
   for (const auto& [name, value] : config.options) ipopt.setOption(name, value);
   ipopt.setKeepHeap(config.keepHeap);
   ipopt.setProgressInterval(0);
@@ -219,33 +241,38 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   row.iterations = r.iterations;
   row.objective = r.objective;
   row.timing = r.timing;
+  row.hessianEvaluations = r.hessianEvaluations;
+  row.hessianSeconds = r.hessianSeconds;
+  if (r.hessianEvaluations > 0) row.hessianNonzeros = fine.transcription().numHessianNonzeros();
   return row;
 }
 
 void printHeader() {
-  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %13s %7s %8s\n", "problem", "N", "config",
-              "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s", "peakMiB",
-              "objective", "wall/d", "obj/d-1");
+  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %13s %7s %7s %8s %8s %8s\n", "problem", "N",
+              "config", "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s",
+              "peakMiB", "objective", "wall/d", "cpu/d", "obj/d-1", "hess_ms", "hess_nnz");
 }
 
 void printRow(const Row& r, const Row* base) {
   char iter[32];
   if (r.coarseIterations > 0) std::snprintf(iter, sizeof iter, "%d+%d", r.coarseIterations, r.iterations);
   else std::snprintf(iter, sizeof iter, "%d", r.iterations);
-  char ratio[32] = "-", dobj[32] = "-";
+  char ratio[32] = "-", cratio[32] = "-", dobj[32] = "-", hess[32] = "-";
+  if (r.hessianEvaluations > 0) std::snprintf(hess, sizeof hess, "%.1f", 1e3 * r.hessianSeconds / r.hessianEvaluations);
   if (base && base->wall > 0) {
     std::snprintf(ratio, sizeof ratio, "%.2f", r.wall / base->wall);
+    if (base->cpu > 0) std::snprintf(cratio, sizeof cratio, "%.2f", r.cpu / base->cpu);
     if (base->objective != 0) std::snprintf(dobj, sizeof dobj, "%+.2f%%", 100.0 * (r.objective / base->objective - 1.0));
   }
-  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.0f %13.6e %7s %8s\n",
+  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d\n",
               r.problem.c_str(), r.intervals, r.config.c_str(), r.status.c_str(), iter, r.cpu, r.sys, r.wall, r.faults,
               r.timing.updateBarrierParameter, r.timing.computeSearchDirection, r.timing.lineSearch,
-              r.timing.linearSolves, r.peak, r.objective, ratio, dobj);
+              r.timing.linearSolves, r.peak, r.objective, ratio, cratio, dobj, hess, r.hessianNonzeros);
   std::fflush(stdout);
 }
 
 int usage() {
-  std::cerr << "usage: bench_solve [--problems P[:N],...] [--configs C,...] [--intervals N] [--threads N] [--list]\n";
+  std::cerr << "usage: bench_solve [--problems P[:N],...] [--configs C,...] [--intervals N] [--threads N] [--max-cpu S] [--list]\n";
   return 2;
 }
 
@@ -272,6 +299,7 @@ int main(int argc, char** argv) {
     else if (a == "--configs") wantConfigs = split(v);
     else if (a == "--intervals") intervalsOverride = std::stoi(v);
     else if (a == "--threads") threads = std::stoi(v);
+    else if (a == "--max-cpu") maxCpuSeconds = std::stod(v);
     else return usage();
   }
   std::vector<const Config*> chosen;
@@ -288,7 +316,8 @@ int main(int argc, char** argv) {
   std::printf("  cpu_s, sys_s: the solve's user + system and system CPU seconds; faults: minor page faults;\n"
               "  mu_s, dir_s, ls_s: Ipopt's CPU seconds in the mu update, the search direction, the line search;\n"
               "  linsol_s: the linear solves (MUMPS factorisations included) inside mu_s and dir_s;\n"
-              "  iter a+b: coarse + fine iterations (continuation); peakMiB: this solve's peak RSS\n");
+              "  iter a+b: coarse + fine iterations (continuation); peakMiB: this solve's peak RSS;\n"
+              "  hess_ms: wall ms per Hessian evaluation (exact Hessian), hess_nnz: its lower-triangle nonzeros\n");
   printHeader();
   bool allConverged = true;
   for (const std::string& spec : wantProblems) {

@@ -3,12 +3,16 @@
 // path constraints it states (or the defaults), without solving. Exit 0 converged, 1 not converged
 // (the last iterate is still written, with converged: false), 2 bad usage.
 // predgait check-derivatives PROBLEM_FILE: the derivative checker on the
-// full gait NLP of the problem at its initial guess.
+// full gait NLP of the problem at its initial guess (--hessian: and its
+// Hessian of the Lagrangian).
 #include <iostream>
+#include <random>
 
 #include "commands.hpp"
 #include "predgait/gait/gait_study.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/numdiff/central_difference.hpp"
+#include "predgait/solver/derivative_checker.hpp"
 
 namespace predgait::cli {
 
@@ -22,8 +26,10 @@ const char* kSolveUsage =
     "  A non-converged result never replaces a converged one in DIR: it goes to DIR.unconverged,\n"
     "  unless --overwrite is given. Exit 0 converged, 1 not converged or interrupted, 2 bad usage.\n";
 const char* kCheckUsage =
-    "usage: predgait check-derivatives PROBLEM_FILE [--tolerance X]\n"
+    "usage: predgait check-derivatives PROBLEM_FILE [--tolerance X] [--hessian]\n"
     "  Compares the gait NLP's exact derivatives at the initial guess with central differences.\n"
+    "  --hessian also checks the Hessian of the Lagrangian (objective factor 1, multipliers drawn\n"
+    "  uniformly from [-1, 1] with a fixed seed) against central differences of its gradient.\n"
     "  Exit 0 if the largest relative error is within the tolerance (default 1e-6), else 1.\n";
 }  // namespace
 
@@ -62,6 +68,7 @@ int runCheckDerivatives(const Args& given) {
   }
   double tolerance = 1e-6;
   if (const auto t = takeOption(args, "--tolerance")) tolerance = parsePositiveDouble(*t, "--tolerance");
+  const bool hessian = takeFlag(args, "--hessian");
   if (args.size() != 1) {
     std::cerr << kCheckUsage;
     return 2;
@@ -69,9 +76,26 @@ int runCheckDerivatives(const Args& given) {
   const gait::GaitStudy study = gait::readGaitStudyFile(args[0]);
   const solver::DerivativeCheckReport report = gait::checkGaitStudyDerivatives(study, std::cerr);
   std::cout << report.describe() << "\n";
-  const bool ok = report.passed(tolerance);
+  bool ok = report.passed(tolerance);
   std::cout << (ok ? "PASSED" : "FAILED") << ": max relative error " << report.maxError() << " (tolerance "
             << tolerance << "), " << report.undeclaredCount << " undeclared nonzeros\n";
+  if (hessian) {
+    gait::GaitStudySetup setup(study, &std::cerr);
+    ocp::Transcription& nlp = setup.transcription();
+    Eigen::VectorXd z(nlp.numVariables());
+    nlp.initialGuess(z.data());
+    std::mt19937 rng(1);
+    const Eigen::VectorXd lambda = numdiff::randomUniform(Eigen::VectorXd::Constant(nlp.numConstraints(), -1.0),
+                                                          Eigen::VectorXd::Constant(nlp.numConstraints(), 1.0), rng);
+    solver::DerivativeCheckOptions options;
+    options.tolerance = tolerance;
+    const solver::HessianCheckReport h = solver::checkHessian(nlp, z, 1.0, lambda, options);
+    std::cout << h.describe() << "\n";
+    const bool hOk = h.passed(tolerance);
+    std::cout << (hOk ? "PASSED" : "FAILED") << ": hessian max relative error " << h.worst.maxError << " (tolerance "
+              << tolerance << "), " << h.undeclaredCount << " undeclared nonzeros\n";
+    ok = ok && hOk;
+  }
   return ok ? 0 : 1;
 }
 

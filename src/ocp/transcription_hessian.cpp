@@ -27,10 +27,12 @@ namespace predgait::ocp {
 
 namespace {
 
-// Central differences of exact first derivatives: truncation O(h²) and
-// rounding O(ε/h) balance near ε^(1/3) ≈ 6e-6, relative to the scaled
-// variable (docs/optimal-control.md gives the accuracy measured).
-constexpr double kHessianRelativeStep = 6e-6;
+// Central differences of exact first derivatives, the step relative to the
+// scaled variable. Truncation (h²) dominated at the ε^(1/3) ≈ 6e-6 of smooth
+// functions: the planar walker's contact made entries err by 3.5e-5 there
+// (4e-4 at 2e-5, 3e-6 at 2e-6); at 1e-6 every entry of the walker and the
+// tinamou agrees with the checker to its own noise (docs/optimal-control.md).
+constexpr double kHessianRelativeStep = numdiff::kDefaultRelativeStep;
 
 std::int64_t key(int row, int col, int n) { return static_cast<std::int64_t>(row) * n + col; }
 
@@ -275,6 +277,9 @@ TranscriptionHessian& Transcription::Impl::hessianData() {
 
 const std::vector<int>& Transcription::hessianRows() const { return impl_->hessianData().hr; }
 const std::vector<int>& Transcription::hessianCols() const { return impl_->hessianData().hc; }
+int Transcription::hessianNodeColumnGroups() const {
+  return static_cast<int>(impl_->hessianData().groups.size());
+}
 
 void Transcription::hessian(const double* z, double objectiveFactor, const double* lambda, double* values) {
   Impl& m = *impl_;

@@ -235,7 +235,8 @@ void checkGait(gait::GaitStudy study, double tolerance) {
   solver::DerivativeCheckOptions o;
   o.tolerance = tolerance;
   const solver::HessianCheckReport r = solver::checkHessian(t, p.z, p.sigma, p.lambda, o);
-  std::cerr << r.describe();
+  std::cerr << r.describe() << "node colouring: " << t.hessianNodeColumnGroups() << " groups of "
+            << t.problem().numNodeColumns() << " node columns\n";
   EXPECT_TRUE(r.passed(tolerance)) << r.describe();
 }
 }  // namespace

@@ -82,6 +82,9 @@ public:
   const std::vector<int>& hessianRows() const override;
   const std::vector<int>& hessianCols() const override;
   void hessian(const double* z, double objectiveFactor, const double* multipliers, double* values) override;
+  /// Column groups of the node Hessian's colouring: a Hessian evaluation
+  /// costs two node-Jacobian evaluations per group at every collocation node.
+  int hessianNodeColumnGroups() const;
   /// "x[name] node 12", "u[name] node 3", "p[name]", "T".
   std::string variableName(int j) const override;
   /// "defect x[name] interval 7 point 2" (Radau) / "defect x[name] interval 7"
