@@ -133,6 +133,8 @@ std::vector<Config> configs() {
       {exact, {"max_hessian_perturbation", "1e10"}});
   opt("exact-mehrotra", "exact Hessian, mehrotra_algorithm yes", {exact, {"mehrotra_algorithm", "yes"}});
   opt("exact-monotone", "exact Hessian, mu_strategy monotone", {exact, {"mu_strategy", "monotone"}});
+  opt("exact-lambda0", "exact Hessian, constr_mult_init_max 0 (start from zero multipliers)",
+      {exact, {"constr_mult_init_max", "0"}});
   opt("exact-probing", "exact Hessian, mu_oracle probing", {exact, {"mu_oracle", "probing"}});
   opt("nlp-scaling-none", "nlp_scaling_method none (default gradient-based)", {{"nlp_scaling_method", "none"}});
   opt("mu-init-1e-2", "mu_init 1e-2 (default 0.1)", {{"mu_init", "1e-2"}});
@@ -239,7 +241,8 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   row.status = r.statusText;
   row.converged = r.converged;
   row.iterations = r.iterations;
-  row.objective = r.objective;
+  // A stopped solve reports no final objective: evaluate its last iterate.
+  row.objective = r.converged || r.x.size() == 0 ? r.objective : fine.transcription().objective(r.x.data());
   row.timing = r.timing;
   row.hessianEvaluations = r.hessianEvaluations;
   row.hessianSeconds = r.hessianSeconds;
@@ -248,8 +251,8 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
 }
 
 void printHeader() {
-  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %13s %7s %7s %8s %8s %8s\n", "problem", "N",
-              "config", "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s",
+  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %8s %8s %13s %7s %7s %8s %8s %8s\n", "problem", "N",
+              "config", "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s", "fact_s", "pdsys_s",
               "peakMiB", "objective", "wall/d", "cpu/d", "obj/d-1", "hess_ms", "hess_nnz");
 }
 
@@ -264,10 +267,11 @@ void printRow(const Row& r, const Row* base) {
     if (base->cpu > 0) std::snprintf(cratio, sizeof cratio, "%.2f", r.cpu / base->cpu);
     if (base->objective != 0) std::snprintf(dobj, sizeof dobj, "%+.2f%%", 100.0 * (r.objective / base->objective - 1.0));
   }
-  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d\n",
+  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d\n",
               r.problem.c_str(), r.intervals, r.config.c_str(), r.status.c_str(), iter, r.cpu, r.sys, r.wall, r.faults,
               r.timing.updateBarrierParameter, r.timing.computeSearchDirection, r.timing.lineSearch,
-              r.timing.linearSolves, r.peak, r.objective, ratio, cratio, dobj, hess, r.hessianNonzeros);
+              r.timing.linearSolves, r.timing.factorizations, r.timing.primalDualSystem, r.peak, r.objective, ratio, cratio,
+              dobj, hess, r.hessianNonzeros);
   std::fflush(stdout);
 }
 
@@ -316,6 +320,8 @@ int main(int argc, char** argv) {
   std::printf("  cpu_s, sys_s: the solve's user + system and system CPU seconds; faults: minor page faults;\n"
               "  mu_s, dir_s, ls_s: Ipopt's CPU seconds in the mu update, the search direction, the line search;\n"
               "  linsol_s: the linear solves (MUMPS factorisations included) inside mu_s and dir_s;\n"
+              "  fact_s: factorisations Ipopt times apart (inertia-correction retries); pdsys_s: all of the\n"
+              "  primal-dual system solver (factorisations, retries, back-solves, residuals);\n"
               "  iter a+b: coarse + fine iterations (continuation); peakMiB: this solve's peak RSS;\n"
               "  hess_ms: wall ms per Hessian evaluation (exact Hessian), hess_nnz: its lower-triangle nonzeros\n");
   printHeader();

@@ -365,6 +365,8 @@ public:
       out.computeSearchDirection = cpu(t.ComputeSearchDirection());
       out.lineSearch = cpu(t.ComputeAcceptableTrialPoint());
       out.linearSolves = cpu(t.LinearSystemBackSolve());
+      out.factorizations = cpu(t.LinearSystemFactorization());
+      out.primalDualSystem = cpu(t.PDSystemSolverTotal());
     }
     if (x) c_.result.x = Eigen::Map<const Eigen::VectorXd>(x, n);
     if (z_L) c_.result.zLower = Eigen::Map<const Eigen::VectorXd>(z_L, n);

@@ -95,6 +95,12 @@ struct SolveResult {
     double computeSearchDirection = 0.0;
     double lineSearch = 0.0;
     double linearSolves = 0.0;
+    /// MUMPS's numerical factorisations where Ipopt times them separately
+    /// (with the exact Hessian, every inertia-correction retry is one), and
+    /// the whole primal-dual system solver (factorisations, retries with a
+    /// larger regularisation, back-solves, residuals).
+    double factorizations = 0.0;
+    double primalDualSystem = 0.0;
   } timing;
 };
 
