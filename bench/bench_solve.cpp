@@ -35,6 +35,7 @@
 
 #include "predgait/gait/gait_study.hpp"
 #include "predgait/model/model_locator.hpp"
+#include "predgait/opensim/osim_importer.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 #include "predgait_support/reference_data.hpp"
 
@@ -189,8 +190,8 @@ struct Row {
   double cpu = 0, sys = 0, wall = 0, objective = 0, peak = 0;
   long faults = 0;
   SolveResult::Timing timing;
-  int hessianEvaluations = 0, hessianNonzeros = 0;
-  double hessianSeconds = 0;
+  int hessianEvaluations = 0, hessianNonzeros = 0, regularized = 0;
+  double hessianSeconds = 0, maxRegularization = 0;
   bool converged = false;
 };
 
@@ -246,14 +247,16 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   row.timing = r.timing;
   row.hessianEvaluations = r.hessianEvaluations;
   row.hessianSeconds = r.hessianSeconds;
+  row.regularized = r.regularizedIterations;
+  row.maxRegularization = r.maxRegularization;
   if (r.hessianEvaluations > 0) row.hessianNonzeros = fine.transcription().numHessianNonzeros();
   return row;
 }
 
 void printHeader() {
-  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %8s %8s %13s %7s %7s %8s %8s %8s\n", "problem", "N",
+  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %8s %8s %13s %7s %7s %8s %8s %8s %6s %8s\n", "problem", "N",
               "config", "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s", "fact_s", "pdsys_s",
-              "peakMiB", "objective", "wall/d", "cpu/d", "obj/d-1", "hess_ms", "hess_nnz");
+              "peakMiB", "objective", "wall/d", "cpu/d", "obj/d-1", "hess_ms", "hess_nnz", "reg_it", "reg_max");
 }
 
 void printRow(const Row& r, const Row* base) {
@@ -267,11 +270,11 @@ void printRow(const Row& r, const Row* base) {
     if (base->cpu > 0) std::snprintf(cratio, sizeof cratio, "%.2f", r.cpu / base->cpu);
     if (base->objective != 0) std::snprintf(dobj, sizeof dobj, "%+.2f%%", 100.0 * (r.objective / base->objective - 1.0));
   }
-  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d\n",
+  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d %6d %8.1e\n",
               r.problem.c_str(), r.intervals, r.config.c_str(), r.status.c_str(), iter, r.cpu, r.sys, r.wall, r.faults,
               r.timing.updateBarrierParameter, r.timing.computeSearchDirection, r.timing.lineSearch,
               r.timing.linearSolves, r.timing.factorizations, r.timing.primalDualSystem, r.peak, r.objective, ratio, cratio,
-              dobj, hess, r.hessianNonzeros);
+              dobj, hess, r.hessianNonzeros, r.regularized, r.maxRegularization);
   std::fflush(stdout);
 }
 
@@ -283,6 +286,11 @@ int usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The .osim reader registers itself when predgait_opensim is loaded; with
+  // --as-needed linking nothing else here would keep that library, and
+  // opensim-2d would fail with "built without its OpenSim importer".
+  volatile auto keepOsimImporter = &predgait::importOsimFile;
+  (void)keepOsimImporter;
   const std::vector<Problem> known = problems();
   const std::vector<Config> candidates = configs();
   std::vector<std::string> wantProblems = {"tinamou-hill:10", "tinamou-simple:10", "planar-walker:25", "opensim-2d:25"};
@@ -323,7 +331,8 @@ int main(int argc, char** argv) {
               "  fact_s: factorisations Ipopt times apart (inertia-correction retries); pdsys_s: all of the\n"
               "  primal-dual system solver (factorisations, retries, back-solves, residuals);\n"
               "  iter a+b: coarse + fine iterations (continuation); peakMiB: this solve's peak RSS;\n"
-              "  hess_ms: wall ms per Hessian evaluation (exact Hessian), hess_nnz: its lower-triangle nonzeros\n");
+              "  hess_ms: wall ms per Hessian evaluation (exact Hessian), hess_nnz: its lower-triangle nonzeros;\n"
+              "  reg_it, reg_max: iterations that needed an inertia correction, and the largest (delta_w)\n");
   printHeader();
   bool allConverged = true;
   for (const std::string& spec : wantProblems) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <sstream>
 
 #include "predgait/core/error.hpp"
@@ -25,6 +26,35 @@ std::string entryLine(const DerivativeCheckEntry& e) {
   ss.precision(10);
   ss << std::defaultfloat << ": exact " << e.analytic << ", central difference " << e.numeric;
   return ss.str();
+}
+
+
+// Fills `errors` with the declared entries (those `listed`) erring by more
+// than the tolerance and `undeclared` with the nonzeros outside the pattern,
+// each worst first, capped and named; returns the number of undeclared ones.
+int listEntries(const numdiff::SparsePattern& pattern, const std::vector<double>& analytic,
+                const numdiff::SparseJacobianCheck& check, const DerivativeCheckOptions& options,
+                const std::function<bool(std::size_t)>& listed, const std::function<std::string(int)>& rowName,
+                const Nlp& nlp, std::vector<DerivativeCheckEntry>& errors,
+                std::vector<DerivativeCheckEntry>& undeclared) {
+  for (std::size_t k = 0; k < analytic.size(); ++k) {
+    const double err = numdiff::entryError(analytic[k], check.numeric[k], options.floor);
+    if (err > options.tolerance && listed(k))
+      errors.push_back({pattern.rows[k], pattern.cols[k], analytic[k], check.numeric[k], err, "", ""});
+  }
+  sortAndCap(errors, options.maxListed);
+  for (auto& e : errors) {
+    e.rowName = rowName(e.row);
+    e.colName = nlp.variableName(e.col);
+  }
+  for (const auto& u : check.undeclared)
+    undeclared.push_back({u.row, u.col, 0.0, u.value, numdiff::entryError(0.0, u.value, options.floor), "", ""});
+  sortAndCap(undeclared, options.maxListed);
+  for (auto& e : undeclared) {
+    e.rowName = rowName(e.row);
+    if (e.col >= 0) e.colName = nlp.variableName(e.col);
+  }
+  return static_cast<int>(check.undeclared.size());
 }
 
 }  // namespace
@@ -94,24 +124,9 @@ DerivativeCheckReport checkDerivatives(Nlp& nlp, const Eigen::VectorXd& z, const
     if (check.worst.worstRow >= 0) report.jacobianRowName = nlp.constraintName(static_cast<int>(check.worst.worstRow));
     report.jacobianColName =
         check.worst.worstCol >= 0 ? nlp.variableName(static_cast<int>(check.worst.worstCol)) : "(column not isolated)";
-    for (std::size_t k = 0; k < analytic.size(); ++k) {
-      const double err = numdiff::entryError(analytic[k], check.numeric[k], options.floor);
-      if (err > options.tolerance)
-        report.jacobianErrors.push_back({pattern.rows[k], pattern.cols[k], analytic[k], check.numeric[k], err, "", ""});
-    }
-    sortAndCap(report.jacobianErrors, options.maxListed);
-    for (auto& e : report.jacobianErrors) {
-      e.rowName = nlp.constraintName(e.row);
-      e.colName = nlp.variableName(e.col);
-    }
-    report.undeclaredCount = static_cast<int>(check.undeclared.size());
-    for (const auto& u : check.undeclared)
-      report.undeclared.push_back({u.row, u.col, 0.0, u.value, numdiff::entryError(0.0, u.value, options.floor), "", ""});
-    sortAndCap(report.undeclared, options.maxListed);
-    for (auto& e : report.undeclared) {
-      e.rowName = nlp.constraintName(e.row);
-      if (e.col >= 0) e.colName = nlp.variableName(e.col);
-    }
+    report.undeclaredCount = listEntries(
+        pattern, analytic, check, options, [](std::size_t) { return true; }, [&](int r) { return nlp.constraintName(r); },
+        nlp, report.jacobianErrors, report.undeclared);
   }
 
   if (options.checkGradient && n > 0) {
@@ -219,24 +234,10 @@ HessianCheckReport checkHessian(Nlp& nlp, const Eigen::VectorXd& z, double objec
   if (check.worst.worstRow >= 0) report.worstRowName = nlp.variableName(static_cast<int>(check.worst.worstRow));
   report.worstColName =
       check.worst.worstCol >= 0 ? nlp.variableName(static_cast<int>(check.worst.worstCol)) : "(column not isolated)";
-  for (std::size_t k = 0; k < analytic.size(); ++k) {
-    const double err = numdiff::entryError(analytic[k], check.numeric[k], options.floor);
-    if (err > options.tolerance && pattern.rows[k] >= pattern.cols[k])
-      report.errors.push_back({pattern.rows[k], pattern.cols[k], analytic[k], check.numeric[k], err, "", ""});
-  }
-  sortAndCap(report.errors, options.maxListed);
-  for (auto& e : report.errors) {
-    e.rowName = nlp.variableName(e.row);
-    e.colName = nlp.variableName(e.col);
-  }
-  report.undeclaredCount = static_cast<int>(check.undeclared.size());
-  for (const auto& u : check.undeclared)
-    report.undeclared.push_back({u.row, u.col, 0.0, u.value, numdiff::entryError(0.0, u.value, options.floor), "", ""});
-  sortAndCap(report.undeclared, options.maxListed);
-  for (auto& e : report.undeclared) {
-    e.rowName = nlp.variableName(e.row);
-    if (e.col >= 0) e.colName = nlp.variableName(e.col);
-  }
+  // Each off-diagonal entry is listed once, from the lower triangle.
+  report.undeclaredCount = listEntries(
+      pattern, analytic, check, options, [&](std::size_t k) { return pattern.rows[k] >= pattern.cols[k]; },
+      [&](int r) { return nlp.variableName(r); }, nlp, report.errors, report.undeclared);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdarg>
 #include <csignal>
@@ -332,6 +333,11 @@ public:
     c_.result.primalInfeasibility = inf_pr;
     c_.result.dualInfeasibility = inf_du;
     if (!info.restoration) captureIterate(ip_data, ip_cq);
+    // The inertia correction δ_w this iteration's step needed (0: none).
+    if (ip_data && ip_data->info_regu_x() > 0.0) {
+      ++c_.result.regularizedIterations;
+      c_.result.maxRegularization = std::max(c_.result.maxRegularization, ip_data->info_regu_x());
+    }
     if (c_.progress && c_.progressInterval > 0 && iter % c_.progressInterval == 0) printProgress(info);
     bool go = true;
     if (c_.callback && *c_.callback) {

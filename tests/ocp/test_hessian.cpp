@@ -214,7 +214,11 @@ TEST(Hessian, IpoptRefusesExactWithoutAHessian) {
 // The gait NLPs: near the cold start (a random perturbation of 2 % of each
 // variable's range), random multipliers.
 namespace {
-void checkGait(gait::GaitStudy study, double tolerance) {
+void checkGait(const std::string& model, double speed, int intervals, double tolerance) {
+  gait::GaitStudy study;
+  study.modelFile = model;
+  study.problem.targetSpeed = speed;
+  study.meshIntervals = intervals;
   study.threads = 2;
   gait::GaitStudySetup setup(study);
   Transcription& t = setup.transcription();
@@ -241,18 +245,6 @@ void checkGait(gait::GaitStudy study, double tolerance) {
 }
 }  // namespace
 
-TEST(Hessian, PlanarWalker) {
-  gait::GaitStudy study;
-  study.modelFile = "planar_walker/planar_walker.urdf";
-  study.problem.targetSpeed = 1.2;
-  study.meshIntervals = 3;
-  checkGait(study, 1e-5);
-}
+TEST(Hessian, PlanarWalker) { checkGait("planar_walker/planar_walker.urdf", 1.2, 3, 1e-5); }
 
-TEST(Hessian, CoarseTinamou) {
-  gait::GaitStudy study;
-  study.modelFile = "tinamou/tinamou.urdf";
-  study.problem.targetSpeed = 2.62;
-  study.meshIntervals = 2;
-  checkGait(study, 1e-5);
-}
+TEST(Hessian, CoarseTinamou) { checkGait("tinamou/tinamou.urdf", 2.62, 2, 1e-5); }

@@ -77,6 +77,10 @@ struct SolveResult {
   /// seconds (part of evaluationSeconds).
   int hessianEvaluations = 0;
   double hessianSeconds = 0.0;
+  /// Iterations whose step needed an inertia correction (Ipopt's δ_w > 0,
+  /// the lg(rg) column of its output) and the largest δ_w.
+  int regularizedIterations = 0;
+  double maxRegularization = 0.0;
   /// The final primal point (the last iterate when the solve failed or was
   /// stopped) and, where Ipopt reported them, the multipliers of the
   /// constraints and of the lower and upper variable bounds (NLP units).
