@@ -26,10 +26,11 @@ const char* kSolveUsage =
     "  A non-converged result never replaces a converged one in DIR: it goes to DIR.unconverged,\n"
     "  unless --overwrite is given. Exit 0 converged, 1 not converged or interrupted, 2 bad usage.\n";
 const char* kCheckUsage =
-    "usage: predgait check-derivatives PROBLEM_FILE [--tolerance X] [--hessian]\n"
+    "usage: predgait check-derivatives PROBLEM_FILE [--tolerance X] [--hessian [--hessian-tolerance X]]\n"
     "  Compares the gait NLP's exact derivatives at the initial guess with central differences.\n"
     "  --hessian also checks the Hessian of the Lagrangian (objective factor 1, multipliers drawn\n"
-    "  uniformly from [-1, 1] with a fixed seed) against central differences of its gradient.\n"
+    "  uniformly from [-1, 1] with a fixed seed) against central differences of its gradient;\n"
+    "  both are differences, so its tolerance is looser (default 1e-5).\n"
     "  Exit 0 if the largest relative error is within the tolerance (default 1e-6), else 1.\n";
 }  // namespace
 
@@ -69,6 +70,9 @@ int runCheckDerivatives(const Args& given) {
   double tolerance = 1e-6;
   if (const auto t = takeOption(args, "--tolerance")) tolerance = parsePositiveDouble(*t, "--tolerance");
   const bool hessian = takeFlag(args, "--hessian");
+  double hessianTolerance = 1e-5;
+  if (const auto t = takeOption(args, "--hessian-tolerance"))
+    hessianTolerance = parsePositiveDouble(*t, "--hessian-tolerance");
   if (args.size() != 1) {
     std::cerr << kCheckUsage;
     return 2;
@@ -88,12 +92,12 @@ int runCheckDerivatives(const Args& given) {
     const Eigen::VectorXd lambda = numdiff::randomUniform(Eigen::VectorXd::Constant(nlp.numConstraints(), -1.0),
                                                           Eigen::VectorXd::Constant(nlp.numConstraints(), 1.0), rng);
     solver::DerivativeCheckOptions options;
-    options.tolerance = tolerance;
+    options.tolerance = hessianTolerance;
     const solver::HessianCheckReport h = solver::checkHessian(nlp, z, 1.0, lambda, options);
     std::cout << h.describe() << "\n";
-    const bool hOk = h.passed(tolerance);
+    const bool hOk = h.passed(hessianTolerance);
     std::cout << (hOk ? "PASSED" : "FAILED") << ": hessian max relative error " << h.worst.maxError << " (tolerance "
-              << tolerance << "), " << h.undeclaredCount << " undeclared nonzeros\n";
+              << hessianTolerance << "), " << h.undeclaredCount << " undeclared nonzeros\n";
     ok = ok && hOk;
   }
   return ok ? 0 : 1;

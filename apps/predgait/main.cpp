@@ -80,7 +80,7 @@ const char* kUsage =
     "  study STUDY_FILE --out DIR [--jobs N]   (--slurm: an sbatch array; --status/--collect DIR)\n"
     "                        many solves from one study file: runs, grid, ladder, bisection\n"
     "                        (docs/studies.md); resumable; writes results.csv, results.json, plot.svg\n"
-    "  check-derivatives PROBLEM_FILE [--tolerance X] [--hessian]\n"
+    "  check-derivatives PROBLEM_FILE [--tolerance X] [--hessian [--hessian-tolerance X]]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"
     "  --version             print the version\n"
     "  --help                this text\n"
