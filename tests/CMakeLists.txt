@@ -57,11 +57,12 @@ endif()
 
 # `predgait check-derivatives` on problem files that compose goals: every
 # goal and constraint at once, PredSim's 3D-walking objective, and a model
-# changed by model edits (docs/model-edits.md).
+# changed by model edits (docs/model-edits.md); with --hessian, the exact
+# Hessian of the Lagrangian too.
 if(NOT PREDGAIT_ONLY)
   foreach(problem every_goal predsim_style model_edits)
     add_test(NAME gait.cli_check_derivatives_${problem}
-      COMMAND predgait_cli check-derivatives ${CMAKE_CURRENT_SOURCE_DIR}/data/problems/${problem}_biped3d.json)
+      COMMAND predgait_cli check-derivatives ${CMAKE_CURRENT_SOURCE_DIR}/data/problems/${problem}_biped3d.json --hessian)
     set_tests_properties(gait.cli_check_derivatives_${problem} PROPERTIES LABELS "gait" TIMEOUT 300)
   endforeach()
 endif()
