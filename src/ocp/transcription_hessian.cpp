@@ -41,7 +41,7 @@ std::int64_t key(int row, int col, int n) { return static_cast<std::int64_t>(row
 struct TranscriptionHessian {
   // The NLP's lower triangle, row-major, columns ascending.
   std::vector<int> hr, hc;
-  std::vector<std::int64_t> keys;
+  std::vector<std::int64_t> keys;  // row * nVar + col, while the pattern is built
 
   // The node Hessian over node columns [x | u | p | t] (t only with a free
   // T): lower-triangle entries (ea >= eb), and the symmetric adjacency
@@ -251,6 +251,8 @@ TranscriptionHessian& Transcription::Impl::hessianData() {
     if (tIdx >= 0) h.posTT = pos(tIdx, tIdx);
     h.termPos.assign(h.pa.size(), {});
     for (std::size_t q = 0; q < h.pa.size(); ++q) expand(q, [&](int u, int v) { h.termPos[q].push_back(pos(u, v)); });
+    keys.clear();  // set-up only
+    keys.shrink_to_fit();
 
     h.nodeH.assign(static_cast<std::size_t>(nNodes) * ne, 0.0);
     h.nodeA.assign(static_cast<std::size_t>(nNodes) * nc, 0.0);
