@@ -248,3 +248,22 @@ void checkGait(const std::string& model, double speed, int intervals, double tol
 TEST(Hessian, PlanarWalker) { checkGait("planar_walker/planar_walker.urdf", 1.2, 3, 1e-5); }
 
 TEST(Hessian, CoarseTinamou) { checkGait("tinamou/tinamou.urdf", 2.62, 2, 1e-5); }
+
+// The gait's Hessian with one and with two evaluation threads: bit-identical.
+TEST(Hessian, PlanarWalkerBitIdenticalForOneAndTwoThreads) {
+  std::vector<std::vector<double>> values;
+  for (int threads : {1, 2}) {
+    gait::GaitStudy study;
+    study.modelFile = "planar_walker/planar_walker.urdf";
+    study.problem.targetSpeed = 1.2;
+    study.meshIntervals = 3;
+    study.threads = threads;
+    gait::GaitStudySetup setup(study);
+    Transcription& t = setup.transcription();
+    const Point p = randomPoint(t, 21);
+    values.emplace_back(t.numHessianNonzeros());
+    t.hessian(p.z.data(), p.sigma, p.lambda.data(), values.back().data());
+  }
+  ASSERT_EQ(values[0].size(), values[1].size());
+  EXPECT_EQ(std::memcmp(values[0].data(), values[1].data(), sizeof(double) * values[0].size()), 0);
+}
