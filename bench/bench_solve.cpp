@@ -254,8 +254,8 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
 }
 
 void printHeader() {
-  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %8s %8s %13s %7s %7s %8s %8s %8s %6s %8s\n", "problem", "N",
-              "config", "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s", "fact_s", "pdsys_s",
+  std::printf("%-16s %4s %-22s %-26s %9s %8s %7s %8s %9s %7s %7s %7s %8s %8s %8s %13s %7s %7s %8s %8s %8s %6s %8s\n", "problem", "N",
+              "config", "status", "iter", "cpu_s", "sys_s", "wall_s", "faults", "mu_s", "dir_s", "ls_s", "linsol_s", "pdsys_s",
               "peakMiB", "objective", "wall/d", "cpu/d", "obj/d-1", "hess_ms", "hess_nnz", "reg_it", "reg_max");
 }
 
@@ -270,10 +270,10 @@ void printRow(const Row& r, const Row* base) {
     if (base->cpu > 0) std::snprintf(cratio, sizeof cratio, "%.2f", r.cpu / base->cpu);
     if (base->objective != 0) std::snprintf(dobj, sizeof dobj, "%+.2f%%", 100.0 * (r.objective / base->objective - 1.0));
   }
-  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d %6d %8.1e\n",
+  std::printf("%-16s %4d %-22s %-26s %9s %8.1f %7.1f %8.1f %9ld %7.1f %7.1f %7.1f %8.1f %8.1f %8.0f %13.6e %7s %7s %8s %8s %8d %6d %8.1e\n",
               r.problem.c_str(), r.intervals, r.config.c_str(), r.status.c_str(), iter, r.cpu, r.sys, r.wall, r.faults,
               r.timing.updateBarrierParameter, r.timing.computeSearchDirection, r.timing.lineSearch,
-              r.timing.linearSolves, r.timing.factorizations, r.timing.primalDualSystem, r.peak, r.objective, ratio, cratio,
+              r.timing.linearSolves, r.timing.primalDualSystem, r.peak, r.objective, ratio, cratio,
               dobj, hess, r.hessianNonzeros, r.regularized, r.maxRegularization);
   std::fflush(stdout);
 }
@@ -328,8 +328,8 @@ int main(int argc, char** argv) {
   std::printf("  cpu_s, sys_s: the solve's user + system and system CPU seconds; faults: minor page faults;\n"
               "  mu_s, dir_s, ls_s: Ipopt's CPU seconds in the mu update, the search direction, the line search;\n"
               "  linsol_s: the linear solves (MUMPS factorisations included) inside mu_s and dir_s;\n"
-              "  fact_s: factorisations Ipopt times apart (inertia-correction retries); pdsys_s: all of the\n"
-              "  primal-dual system solver (factorisations, retries, back-solves, residuals);\n"
+              "  pdsys_s: all of the primal-dual system solver (factorisations, inertia-correction retries,\n"
+              "  back-solves, residuals);\n"
               "  iter a+b: coarse + fine iterations (continuation); peakMiB: this solve's peak RSS;\n"
               "  hess_ms: wall ms per Hessian evaluation (exact Hessian), hess_nnz: its lower-triangle nonzeros;\n"
               "  reg_it, reg_max: iterations that needed an inertia correction, and the largest (delta_w)\n");

@@ -371,7 +371,6 @@ public:
       out.computeSearchDirection = cpu(t.ComputeSearchDirection());
       out.lineSearch = cpu(t.ComputeAcceptableTrialPoint());
       out.linearSolves = cpu(t.LinearSystemBackSolve());
-      out.factorizations = cpu(t.LinearSystemFactorization());
       out.primalDualSystem = cpu(t.PDSystemSolverTotal());
     }
     if (x) c_.result.x = Eigen::Map<const Eigen::VectorXd>(x, n);

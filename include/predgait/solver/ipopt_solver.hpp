@@ -99,11 +99,9 @@ struct SolveResult {
     double computeSearchDirection = 0.0;
     double lineSearch = 0.0;
     double linearSolves = 0.0;
-    /// MUMPS's numerical factorisations where Ipopt times them separately
-    /// (with the exact Hessian, every inertia-correction retry is one), and
-    /// the whole primal-dual system solver (factorisations, retries with a
-    /// larger regularisation, back-solves, residuals).
-    double factorizations = 0.0;
+    /// The whole primal-dual system solver: factorisations, the retries with
+    /// a larger regularisation that inertia corrections make, back-solves,
+    /// residuals (Ipopt 3.11 does not time the factorisations apart).
     double primalDualSystem = 0.0;
   } timing;
 };
