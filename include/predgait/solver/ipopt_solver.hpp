@@ -3,7 +3,8 @@
 // of this interface; the adapter lives in ipopt_solver.cpp.
 //
 // Defaults (the reference framework's): linear_solver mumps,
-// hessian_approximation limited-memory, mu_strategy adaptive, tol 1e-4,
+// hessian_approximation limited-memory (`exact` uses the NLP's Hessian of
+// the Lagrangian, Nlp::hessian, and needs an NLP that provides one), mu_strategy adaptive, tol 1e-4,
 // max_iter 10000; Ipopt's own console output off (print_level 0, no
 // banner) because the solver prints its own progress line. Any Ipopt
 // option can be overridden by name.
@@ -72,6 +73,14 @@ struct SolveResult {
   double evaluationSeconds = 0.0;  ///< inside the NLP's evaluations
   double ipoptSeconds = 0.0;       ///< the rest: Ipopt itself (mostly the KKT factorisation)
   int objectiveEvaluations = 0, gradientEvaluations = 0, constraintEvaluations = 0, jacobianEvaluations = 0;
+  /// With hessian_approximation exact: Hessian evaluations and their wall
+  /// seconds (part of evaluationSeconds).
+  int hessianEvaluations = 0;
+  double hessianSeconds = 0.0;
+  /// Iterations whose step needed an inertia correction (Ipopt's δ_w > 0,
+  /// the lg(rg) column of its output) and the largest δ_w.
+  int regularizedIterations = 0;
+  double maxRegularization = 0.0;
   /// The final primal point (the last iterate when the solve failed or was
   /// stopped) and, where Ipopt reported them, the multipliers of the
   /// constraints and of the lower and upper variable bounds (NLP units).
@@ -90,6 +99,10 @@ struct SolveResult {
     double computeSearchDirection = 0.0;
     double lineSearch = 0.0;
     double linearSolves = 0.0;
+    /// The whole primal-dual system solver: factorisations, the retries with
+    /// a larger regularisation that inertia corrections make, back-solves,
+    /// residuals (Ipopt 3.11 does not time the factorisations apart).
+    double primalDualSystem = 0.0;
   } timing;
 };
 
