@@ -15,7 +15,8 @@
 // Default problems: tinamou-hill:10, tinamou-simple:10, planar-walker:25
 // and opensim-2d:25 (skipped when $PREDGAIT_REFERENCE_DATA, default
 // ../shared/reference, lacks 2D_gait.osim). tinamou-hill:50 (8-15 min a
-// solve on the 2-core development machine) runs only when asked for.
+// solve on the 2-core development machine) and coelophysis:N (the shipped
+// 5.7 m/s run problem) run only when asked for.
 // Default configuration: "defaults". Not a Google Benchmark loop: one solve
 // is one measurement; the machine's load matters, so compare ratios
 // measured in one run.
@@ -33,8 +34,10 @@
 #include <utility>
 #include <vector>
 
+#include "predgait/core/error.hpp"
 #include "predgait/gait/gait_study.hpp"
 #include "predgait/model/model_locator.hpp"
+#include "predgait/ocp/trajectory.hpp"
 #include "predgait/opensim/osim_importer.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 #include "predgait_support/reference_data.hpp"
@@ -61,6 +64,13 @@ struct Config {
   std::vector<std::pair<std::string, std::string>> options;
   bool keepHeap = true;
   std::function<int(int)> coarseIntervals;  // empty: a plain cold start
+  /// A ladder step: the problem is solved at its own speed first (with the
+  /// defaults, outside the clock, once per problem and mesh), then the
+  /// timed solve is the neighbouring speed, speedStep m/s faster, started
+  /// from that solution — and, with carryMultipliers, from its bound and
+  /// constraint multipliers too (warm_start_init_point).
+  double speedStep = 0.0;
+  bool carryMultipliers = false;
 };
 
 std::vector<Problem> problems() {
@@ -81,6 +91,11 @@ std::vector<Problem> problems() {
   p.push_back({"planar-walker", 25, [](GaitStudy& s) {
                  s.modelFile = "planar_walker/planar_walker.urdf";
                  s.problem.targetSpeed = 1.2;
+                 return true;
+               }});
+  // The shipped Coelophysis run problem (models/coelophysis/coelophysis_run.json, 5.7 m/s).
+  p.push_back({"coelophysis", 10, [](GaitStudy& s) {
+                 s = predgait::gait::readGaitStudyFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
                  return true;
                }});
   p.push_back({"opensim-2d", 25, [](GaitStudy& s) {
@@ -139,6 +154,23 @@ std::vector<Config> configs() {
   opt("exact-probing", "exact Hessian, mu_oracle probing", {exact, {"mu_oracle", "probing"}});
   opt("nlp-scaling-none", "nlp_scaling_method none (default gradient-based)", {{"nlp_scaling_method", "none"}});
   opt("mu-init-1e-2", "mu_init 1e-2 (default 0.1)", {{"mu_init", "1e-2"}});
+  // Ladder steps (issue 18: "a warm-started neighbouring speed in a ladder").
+  auto step = [&](std::string name, std::string what, bool multipliers, std::vector<std::pair<std::string, std::string>> o) {
+    Config k;
+    k.name = std::move(name);
+    k.description = std::move(what);
+    k.options = std::move(o);
+    k.speedStep = 0.05;
+    k.carryMultipliers = multipliers;
+    c.push_back(std::move(k));
+  };
+  step("ladder-primal", "ladder step +0.05 m/s from the solution's point only (what studies do today)", false, {});
+  step("ladder-primal-mu-1e-4", "ladder step, point only, mu_init 1e-4", false, {{"mu_init", "1e-4"}});
+  step("ladder-warm", "ladder step with the solution's multipliers (warm_start_init_point yes)", true, {});
+  step("ladder-warm-mu-1e-4", "ladder step with multipliers, mu_init 1e-4, warm_start_bound_push and _mult_bound_push 1e-6",
+       true, {{"mu_init", "1e-4"}, {"warm_start_bound_push", "1e-6"}, {"warm_start_mult_bound_push", "1e-6"}});
+  step("ladder-warm-mu-1e-6", "ladder step with multipliers, mu_init 1e-6, warm_start_bound_push and _mult_bound_push 1e-9",
+       true, {{"mu_init", "1e-6"}, {"warm_start_bound_push", "1e-9"}, {"warm_start_mult_bound_push", "1e-9"}});
   {
     Config k;
     k.name = "continuation-5";
@@ -219,7 +251,31 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   // Model loading, the MTU geometry (fitted once, then read from its cache)
   // and the transcription's set-up are not part of the solve: done before
   // the clock starts. A coarse mesh's whole set-up and solve are.
+  // A ladder step's starting solution, solved with the defaults once per
+  // problem and mesh (kept for the process), outside the clock.
+  static std::map<std::pair<std::string, int>, std::pair<SolveResult, predgait::ocp::Trajectory>> ladderBases;
+  const std::pair<SolveResult, predgait::ocp::Trajectory>* base = nullptr;
+  if (config.speedStep > 0.0) {
+    auto it = ladderBases.find({problem.name, intervals});
+    if (it == ladderBases.end()) {
+      GaitStudySetup at(study);
+      const SolveResult r = solverFor(Config{}).solve(at.transcription());
+      if (!r.converged) throw predgait::Error(problem.name + ": the ladder step's starting solve did not converge");
+      it = ladderBases.emplace(std::make_pair(problem.name, intervals), std::make_pair(r, at.transcription().unpack(r.x))).first;
+    }
+    base = &it->second;
+    study.problem.targetSpeed += config.speedStep;
+  }
   GaitStudySetup fine(study);
+  SolveResult warm;
+  if (base) {
+    fine.transcription().setInitialGuess(base->second);
+    // The point through the trajectory (the new speed rescales the forward
+    // coordinate's variables); the multipliers as they were.
+    warm = base->first;
+    warm.x.resize(fine.transcription().numVariables());
+    fine.transcription().initialGuess(warm.x.data());
+  }
   resetPeakMemory();
   rusage u0{}, u1{};
   getrusage(RUSAGE_SELF, &u0);
@@ -232,7 +288,8 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
     row.coarseIterations = r.iterations;
     fine.transcription().setInitialGuess(setup.transcription().unpack(r.x));
   }
-  const SolveResult r = solverFor(config).solve(fine.transcription());
+  const SolveResult r = config.carryMultipliers ? solverFor(config).solveWarm(fine.transcription(), warm)
+                                                 : solverFor(config).solve(fine.transcription());
   row.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   getrusage(RUSAGE_SELF, &u1);
   row.cpu = cpuSeconds(u1) - cpuSeconds(u0);

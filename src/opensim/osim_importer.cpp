@@ -1344,7 +1344,7 @@ private:
         const std::string coordinate = coordinateOf(p, sockets[i], oldNames[i]);
         if (coordinate.empty()) constant[i] = fn.value(0.0);  // OpenSim evaluates it at 0
         else if (isLocked(coordinate)) constant[i] = fn.value(clampToRange(coordinate, locked_.at(coordinate)));
-        else inFrame[i] = MovingComponent{coordinate, fn};
+        else inFrame[i] = MovingComponent{coordinate, fn, std::nullopt};  // direction: set below where the frames are turned
       }
       point.location = apply(X, constant);
       if (!movingAlongLinkAxes(X.rotation, inFrame, point.moving)) {
