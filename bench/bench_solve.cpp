@@ -169,6 +169,11 @@ std::vector<Config> configs() {
   step("ladder-warm", "ladder step with the solution's multipliers (warm_start_init_point yes)", true, {});
   step("ladder-warm-mu-1e-4", "ladder step with multipliers, mu_init 1e-4, warm_start_bound_push and _mult_bound_push 1e-6",
        true, {{"mu_init", "1e-4"}, {"warm_start_bound_push", "1e-6"}, {"warm_start_mult_bound_push", "1e-6"}});
+  // mu_init is read only by the monotone strategy: these two start there.
+  step("ladder-primal-monotone-1e-4", "ladder step, point only, mu_strategy monotone from mu_init 1e-4", false,
+       {{"mu_strategy", "monotone"}, {"mu_init", "1e-4"}});
+  step("ladder-warm-monotone-1e-4", "ladder step with multipliers, mu_strategy monotone from mu_init 1e-4, warm_start_bound_push and _mult_bound_push 1e-6",
+       true, {{"mu_strategy", "monotone"}, {"mu_init", "1e-4"}, {"warm_start_bound_push", "1e-6"}, {"warm_start_mult_bound_push", "1e-6"}});
   step("ladder-warm-mu-1e-6", "ladder step with multipliers, mu_init 1e-6, warm_start_bound_push and _mult_bound_push 1e-9",
        true, {{"mu_init", "1e-6"}, {"warm_start_bound_push", "1e-9"}, {"warm_start_mult_bound_push", "1e-9"}});
   {
