@@ -283,15 +283,7 @@ public:
 
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index nele_jac,
                   Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
-    if (!values) {
-      const auto& r = c_.nlp->jacobianRows();
-      const auto& col = c_.nlp->jacobianCols();
-      for (Ipopt::Index k = 0; k < nele_jac; ++k) {
-        iRow[k] = r[k];
-        jCol[k] = col[k];
-      }
-      return true;
-    }
+    if (!values) return copyPattern(c_.nlp->jacobianRows(), c_.nlp->jacobianCols(), nele_jac, iRow, jCol);
     ++c_.result.jacobianEvaluations;
     return timed([&] { c_.nlp->jacobian(x, values); });
   }
@@ -299,15 +291,7 @@ public:
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
               const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
               Ipopt::Number* values) override {
-    if (!values) {
-      const auto& r = c_.nlp->hessianRows();
-      const auto& col = c_.nlp->hessianCols();
-      for (Ipopt::Index k = 0; k < nele_hess; ++k) {
-        iRow[k] = r[k];
-        jCol[k] = col[k];
-      }
-      return true;
-    }
+    if (!values) return copyPattern(c_.nlp->hessianRows(), c_.nlp->hessianCols(), nele_hess, iRow, jCol);
     ++c_.result.hessianEvaluations;
     const auto t = Clock::now();
     const bool ok = timed([&] { c_.nlp->hessian(x, obj_factor, lambda, values); });
@@ -381,6 +365,14 @@ public:
   }
 
 private:
+  // Ipopt's structure call: the pattern's (row, column) pairs.
+  static bool copyPattern(const std::vector<int>& rows, const std::vector<int>& cols, Ipopt::Index count,
+                          Ipopt::Index* iRow, Ipopt::Index* jCol) {
+    std::copy(rows.begin(), rows.begin() + count, iRow);
+    std::copy(cols.begin(), cols.begin() + count, jCol);
+    return true;
+  }
+
   template <class F>
   bool guarded(F&& f) {
     try {
