@@ -28,6 +28,13 @@ std::string entryLine(const DerivativeCheckEntry& e) {
   return ss.str();
 }
 
+// A listing under a heading: "  HEADING:" and one indented line per entry
+// (nothing when there are none).
+void printEntries(std::ostringstream& ss, const std::string& heading, const std::vector<DerivativeCheckEntry>& entries) {
+  if (entries.empty()) return;
+  ss << "  " << heading << ":\n";
+  for (const auto& e : entries) ss << "    " << entryLine(e) << "\n";
+}
 
 // Fills `errors` with the declared entries (those `listed`) erring by more
 // than the tolerance and `undeclared` with the nonzeros outside the pattern,
@@ -73,18 +80,9 @@ std::string DerivativeCheckReport::describe() const {
     ss << " at " << gradientColName << std::defaultfloat << " (exact " << gradient.analytic << ", central difference "
        << gradient.numeric << ")";
   ss << "\n";
-  if (undeclaredCount > 0) {
-    ss << "  " << undeclaredCount << " nonzero(s) missing from the declared Jacobian pattern:\n";
-    for (const auto& e : undeclared) ss << "    " << entryLine(e) << "\n";
-  }
-  if (!jacobianErrors.empty()) {
-    ss << "  jacobian entries above tolerance:\n";
-    for (const auto& e : jacobianErrors) ss << "    " << entryLine(e) << "\n";
-  }
-  if (!gradientErrors.empty()) {
-    ss << "  gradient entries above tolerance:\n";
-    for (const auto& e : gradientErrors) ss << "    " << entryLine(e) << "\n";
-  }
+  printEntries(ss, std::to_string(undeclaredCount) + " nonzero(s) missing from the declared Jacobian pattern", undeclared);
+  printEntries(ss, "jacobian entries above tolerance", jacobianErrors);
+  printEntries(ss, "gradient entries above tolerance", gradientErrors);
   return ss.str();
 }
 
@@ -173,14 +171,8 @@ std::string HessianCheckReport::describe() const {
     ss << " at " << worstRowName << " / " << worstColName << std::defaultfloat << " (exact " << worst.analytic
        << ", central difference " << worst.numeric << ")";
   ss << "\n";
-  if (undeclaredCount > 0) {
-    ss << "  " << undeclaredCount << " nonzero(s) missing from the declared Hessian pattern:\n";
-    for (const auto& e : undeclared) ss << "    " << entryLine(e) << "\n";
-  }
-  if (!errors.empty()) {
-    ss << "  hessian entries above tolerance:\n";
-    for (const auto& e : errors) ss << "    " << entryLine(e) << "\n";
-  }
+  printEntries(ss, std::to_string(undeclaredCount) + " nonzero(s) missing from the declared Hessian pattern", undeclared);
+  printEntries(ss, "hessian entries above tolerance", errors);
   return ss.str();
 }
 
