@@ -3,7 +3,6 @@
 // standard options on top of a study's defaults, then the solve, the
 // outputs and a short report. Returns the process exit code: 0 converged,
 // 1 did not converge or failed, 2 bad usage.
-#include <functional>
 #include <string>
 
 #include "predgait/gait/gait_study.hpp"
