@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -23,6 +24,7 @@
 #include "predgait/model/model_locator.hpp"
 #include "predgait/model/model_parser.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
+#include "predgait/solver/solver_state.hpp"
 #include "strict_json.hpp"
 
 namespace fs = std::filesystem;
@@ -333,7 +335,7 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   const json& j = r.root();
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
-               "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "initial_guess_columns", "threads",
+               "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "threads",
                "progress_interval", "ipopt", "geometry", "model_variant", "model_edits", "hip_height",
                "left_right_differences", "comment"});
   GaitStudy s;
@@ -442,6 +444,13 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
     const std::string columns = r.text(j, "initial_guess_columns", "initial_guess_columns", "exact");
     if (columns != "exact" && columns != "subset") r.fail("initial_guess_columns", "must be \"exact\" or \"subset\"");
     s.guessMayHaveExtraColumns = columns == "subset";
+  }
+  {
+    const std::string how = r.text(j, "warm_start", "warm_start", "point");
+    if (how != "point" && how != "multipliers") r.fail("warm_start", "must be \"point\" or \"multipliers\"");
+    s.warmStartMultipliers = how == "multipliers";
+    if (s.warmStartMultipliers && !s.meshContinuation.empty())
+      r.fail("warm_start", "\"multipliers\" cannot be combined with mesh.continuation (the meshes' NLPs differ)");
   }
   if (guess != "cold") {
     s.initialGuess = r.resolve(guess, false, "initial_guess");
@@ -553,8 +562,18 @@ GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
 
 namespace {
 
-solver::IpoptSolver solverFor(const GaitStudy& study, std::ostream& log) {
+// A warm start with multipliers sits close to its bounds and to the
+// solution already: measured in docs/performance.md ("Warm starts in a
+// ladder"), these settings cut a ladder step's iterations 1.7-5.3x, where
+// Ipopt's own warm-start pushes (1e-3) and μ made it dearer than the point
+// alone. The problem's "ipopt" options override them.
+const std::vector<std::pair<std::string, std::string>> kMultiplierWarmStartOptions = {
+    {"warm_start_bound_push", "1e-6"}, {"warm_start_mult_bound_push", "1e-6"}, {"mu_init", "1e-4"}};
+
+solver::IpoptSolver solverFor(const GaitStudy& study, std::ostream& log, bool withMultipliers = false) {
   solver::IpoptSolver ipopt;
+  if (withMultipliers)
+    for (const auto& [name, value] : kMultiplierWarmStartOptions) ipopt.setOption(name, value);
   for (const auto& [name, value] : study.ipoptOptions) ipopt.setOption(name, value);
   ipopt.setProgressInterval(study.progressInterval);
   ipopt.setProgressStream(&log);
@@ -592,6 +611,31 @@ ocp::Trajectory solveContinuation(const GaitStudy& study, std::vector<SolveSumma
   return previous;
 }
 
+// The multipliers of the earlier solve whose half_cycle.sto is the guess,
+// where asked for and usable; the point is the guess as interpolated onto
+// this problem (a new speed rescales it).
+std::optional<solver::SolveResult> multiplierWarmStart(const GaitStudy& study, const ocp::Transcription& nlp,
+                                                       std::ostream& log) {
+  if (!study.warmStartMultipliers || study.initialGuess.empty()) return std::nullopt;
+  const std::string path = (fs::path(study.initialGuess).parent_path() / kSolverStateFileName).string();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    log << "predgait: warning: warm_start \"multipliers\": there is no " << path
+        << " beside the guess; starting from its point only\n";
+    return std::nullopt;
+  }
+  try {
+    Eigen::VectorXd x(nlp.numVariables());
+    nlp.initialGuess(x.data());
+    solver::SolveResult warm = solver::warmStartFrom(nlp, solver::readSolverState(path), x, path);
+    log << "predgait: warm start from the point and multipliers of " << path << "\n";
+    return warm;
+  } catch (const Error& e) {
+    log << "predgait: warning: warm_start \"multipliers\": " << e.what() << "; starting from the guess's point only\n";
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log,
@@ -611,7 +655,9 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   log << "predgait: " << study.meshIntervals << " mesh intervals (" << ocp::toString(study.scheme) << "), "
       << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
       << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
-  const solver::SolveResult result = solverFor(study, log).solve(nlp);
+  const std::optional<solver::SolveResult> warm = multiplierWarmStart(study, nlp, log);
+  const solver::SolveResult result =
+      warm ? solverFor(study, log, true).solveWarm(nlp, *warm) : solverFor(study, log).solve(nlp);
   // Refused before the first iteration: there is no iterate worth writing.
   if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);
   if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
@@ -634,6 +680,10 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   const ocp::Trajectory half = nlp.unpack(result.x);
   const Eigen::VectorXd integrals = nlp.integrals(result.x.data());
   GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);
+  // The multipliers too, for a later warm start (a solve that stopped
+  // before Ipopt reported any has none to keep).
+  if (result.lambda.size() == nlp.numConstraints() && result.zLower.size() == nlp.numVariables())
+    solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, solver::solverStateOf(nlp, result));
   writeGaitSolution(solution, setup.problem(), folder.staging());
   solution.resultsFolder = folder.commit(summary.converged);
   if (solution.resultsFolder != folder.destination())

@@ -230,7 +230,9 @@ const char* kSpeedLadderHelp =
     "  --intervals N   mesh intervals of the half cycle (default %d)\n"
     "  --max-iter N    Ipopt iterations allowed per speed (default %d)\n"
     "  --threads N     evaluation threads of each solve (default: the problem's)\n"
-    "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n";
+    "  --guess FILE    warm start the first speed from this half_cycle.sto (default: cold)\n"
+    "  --warm-start W  point: each speed starts from the last one's trajectory (default);\n"
+    "                  multipliers: from its multipliers too (docs/performance.md)\n";
 
 std::string speedLadderUsage(const SpeedLadderCommand& c) {
   char text[2048];
@@ -259,7 +261,7 @@ std::string predgaitProgram() {
 }  // namespace
 
 int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
-  std::string out = c.defaultOut, guess, variant;
+  std::string out = c.defaultOut, guess, variant, warmStart = "point";
   int threads = -1;
   try {
     const bool run = forEachOption(argc, argv, speedLadderUsage(c), [&](const std::string& a, const OptionValue& value) {
@@ -271,6 +273,7 @@ int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
       else if (a == "--max-iter") c.maxIter = parseWholeNumber(a, value());
       else if (a == "--threads") threads = parseWholeNumber(a, value());
       else if (a == "--guess") guess = std::filesystem::absolute(value()).string();
+      else if (a == "--warm-start") warmStart = value();
       else if (a == "--variant" && !c.variantFolder.empty()) variant = modelVariantFile(c.variantFolder, value());
       else throw Error("unknown option " + a);
     });
@@ -287,6 +290,7 @@ int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
     if (threads >= 0) set["threads"] = threads;
     if (!guess.empty()) set["initial_guess"] = guess;
     if (!variant.empty()) set["model_variant"] = variant;
+    if (warmStart != "point") set["warm_start"] = warmStart;
     nlohmann::json ladder = {{"key", "speed"}, {"start", c.start}, {"step", c.step}, {"until", std::max(c.limit, c.start)}};
     if (!c.stopIfJson.empty()) ladder["stop_if"] = nlohmann::json::parse(c.stopIfJson);
     const nlohmann::json study = {

@@ -123,3 +123,59 @@ TEST(PlanarWalker, AnUnfinishedSolveWritesItsLastIterate) {
   EXPECT_EQ(summary["status"].get<std::string>(), "Maximum_Iterations_Exceeded");
   EXPECT_TRUE(fs::exists(out / "half_cycle.sto"));
 }
+
+// "warm_start": "multipliers": a results folder keeps the final point and
+// multipliers (solver_state.bin); a neighbouring speed started from them
+// converges, says so in the log, and a state of another mesh falls back to
+// the point with a warning that names the file.
+TEST(PlanarWalker, AWarmStartCarriesTheMultipliersOfTheResultsFolder) {
+  std::ostringstream log;
+  const fs::path out = outFolder("planar_multipliers_base");
+  const gait::GaitSolution base = gait::runGaitStudy(plannarWalkerStudy(), out.string(), log);
+  ASSERT_TRUE(base.solve.converged) << base.solve.status;
+  ASSERT_TRUE(fs::exists(out / gait::kSolverStateFileName));
+
+  gait::GaitStudy step = plannarWalkerStudy();
+  step.problem.targetSpeed = 1.25;
+  step.initialGuess = (out / "half_cycle.sto").string();
+  const gait::GaitSolution point = gait::runGaitStudy(step, outFolder("planar_multipliers_point").string(), log);
+  step.warmStartMultipliers = true;
+  std::ostringstream stepLog;
+  const gait::GaitSolution withDuals = gait::runGaitStudy(step, outFolder("planar_multipliers_duals").string(), stepLog);
+  ASSERT_TRUE(point.solve.converged) << point.solve.status;
+  ASSERT_TRUE(withDuals.solve.converged) << withDuals.solve.status << "\n" << stepLog.str();
+  EXPECT_NE(stepLog.str().find("warm start from the point and multipliers of " +
+                               (out / gait::kSolverStateFileName).string()),
+            std::string::npos)
+      << stepLog.str();
+  EXPECT_NEAR(withDuals.metrics.speed, 1.25, 1e-6);
+  // Measured: 57 iterations against the point's 139, at the same optimum
+  // (-0.06 %); docs/performance.md.
+  EXPECT_LT(withDuals.solve.iterations, point.solve.iterations);
+  EXPECT_NEAR(withDuals.solve.objective, point.solve.objective, 0.01 * point.solve.objective);
+
+  // The same problem warm-started from its own solution: done at once.
+  gait::GaitStudy same = plannarWalkerStudy();
+  same.initialGuess = (out / "half_cycle.sto").string();
+  same.warmStartMultipliers = true;
+  const gait::GaitSolution again = gait::runGaitStudy(same, outFolder("planar_multipliers_same").string(), log);
+  ASSERT_TRUE(again.solve.converged) << again.solve.status;
+  EXPECT_LE(again.solve.iterations, 10) << "cold: " << base.solve.iterations;
+  EXPECT_NEAR(again.solve.objective, base.solve.objective, 1e-3 * base.solve.objective);
+
+  // From a 6-interval solve's folder: another NLP, so the point only.
+  gait::GaitStudy coarse = plannarWalkerStudy();
+  coarse.meshIntervals = 6;
+  const fs::path coarseOut = outFolder("planar_multipliers_coarse");
+  ASSERT_TRUE(gait::runGaitStudy(coarse, coarseOut.string(), log).solve.converged);
+  gait::GaitStudy mismatched = plannarWalkerStudy();
+  mismatched.initialGuess = (coarseOut / "half_cycle.sto").string();
+  mismatched.warmStartMultipliers = true;
+  std::ostringstream mismatchLog;
+  const gait::GaitSolution m = gait::runGaitStudy(mismatched, outFolder("planar_multipliers_mismatch").string(), mismatchLog);
+  EXPECT_TRUE(m.solve.converged) << m.solve.status;
+  EXPECT_NE(mismatchLog.str().find("warning: warm_start \"multipliers\": " + (coarseOut / gait::kSolverStateFileName).string() +
+                                   ": its multipliers belong to another NLP structure"),
+            std::string::npos)
+      << mismatchLog.str();
+}

@@ -19,6 +19,10 @@
 
 namespace predgait::gait {
 
+/// A results folder's solver state (the final point and multipliers,
+/// solver/solver_state.hpp), read back by "warm_start": "multipliers".
+inline constexpr const char* kSolverStateFileName = "solver_state.bin";
+
 struct GaitStudy {
   std::string modelFile;  ///< a path, or a shipped model's relative path
   /// Applied in order to the model before it is built (docs/model-edits.md);
@@ -45,6 +49,13 @@ struct GaitStudy {
   /// state or control of this model are left out with a warning (a warm
   /// start from a variant with more muscles or motors), instead of refused.
   bool guessMayHaveExtraColumns = false;
+  /// "warm_start": "multipliers": the solve also starts from the
+  /// multipliers in the solver_state.bin beside `initialGuess` (an earlier
+  /// solve's results folder), where that file exists and its NLP has this
+  /// one's structure (IpoptSolver::solveWarm; else a warning and the point
+  /// only). Without an initial guess, the cold start. Not with
+  /// meshContinuation (the meshes differ).
+  bool warmStartMultipliers = false;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
   /// The half cycle mirrors one side onto the other: each left-right

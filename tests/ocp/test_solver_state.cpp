@@ -1,0 +1,144 @@
+// The solver state a results folder keeps (solver_state.bin): written and
+// read back bit for bit, refused with the file and line when it is not one
+// or is cut short, matched to its NLP by structure, and usable as a warm
+// start that converges at once on the problem it came from.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "ocp_test_problems.hpp"
+#include "predgait/core/atomic_file.hpp"
+#include "predgait/core/error.hpp"
+#include "predgait/ocp/transcription.hpp"
+#include "predgait/solver/ipopt_solver.hpp"
+#include "predgait/solver/solver_state.hpp"
+
+using namespace predgait;
+using namespace predgait::ocp;
+namespace tp = predgait::ocp::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+TranscriptionOptions opts(int intervals) {
+  TranscriptionOptions o;
+  o.intervals = intervals;
+  o.threads = 1;
+  return o;
+}
+
+std::string scratchFile(const std::string& name) {
+  return (fs::temp_directory_path() / ("predgait_state_" + name + "_" + std::to_string(::getpid()))).string();
+}
+
+solver::SolveResult solved(Transcription& t) {
+  solver::IpoptSolver s;
+  s.setProgressInterval(0);
+  s.setOption("tol", 1e-8);
+  return s.solve(t);
+}
+
+}  // namespace
+
+TEST(SolverState, WrittenAndReadBackBitForBit) {
+  tp::MirroredPeriodic p(0.5);
+  Transcription t(p, opts(6));
+  const solver::SolveResult r = solved(t);
+  ASSERT_TRUE(r.converged);
+  const solver::SolverState s = solver::solverStateOf(t, r);
+  EXPECT_EQ(s.fingerprint, solver::structureFingerprint(t));
+  const std::string path = scratchFile("roundtrip");
+  solver::writeSolverState(path, s);
+  const solver::SolverState back = solver::readSolverState(path);
+  EXPECT_EQ(back.fingerprint, s.fingerprint);
+  ASSERT_EQ(back.x.size(), t.numVariables());
+  ASSERT_EQ(back.lambda.size(), t.numConstraints());
+  for (int j = 0; j < t.numVariables(); ++j) {
+    EXPECT_EQ(back.x[j], r.x[j]);
+    EXPECT_EQ(back.zLower[j], r.zLower[j]);
+    EXPECT_EQ(back.zUpper[j], r.zUpper[j]);
+  }
+  for (int i = 0; i < t.numConstraints(); ++i) EXPECT_EQ(back.lambda[i], r.lambda[i]);
+  // Written again, the same bytes.
+  const std::string again = scratchFile("roundtrip_again");
+  solver::writeSolverState(again, back);
+  EXPECT_EQ(readFile(path), readFile(again));
+  fs::remove(path);
+  fs::remove(again);
+}
+
+TEST(SolverState, TheFingerprintTellsMeshesApart) {
+  tp::MirroredPeriodic p(0.5);
+  Transcription six(p, opts(6)), seven(p, opts(7)), sixAgain(p, opts(6));
+  EXPECT_NE(solver::structureFingerprint(six), solver::structureFingerprint(seven));
+  EXPECT_EQ(solver::structureFingerprint(six), solver::structureFingerprint(sixAgain));
+  // Other bounds (a neighbouring speed) keep the structure.
+  tp::MirroredPeriodic q(0.5);
+  q.setBoundaryConstraintBounds(3, Bounds::fixed(0.55));
+  Transcription other(q, opts(6));
+  EXPECT_EQ(solver::structureFingerprint(six), solver::structureFingerprint(other));
+  // A state of one mesh is refused as a warm start of the other, naming it.
+  const solver::SolveResult r = solved(six);
+  ASSERT_TRUE(r.converged);
+  Eigen::VectorXd x(seven.numVariables());
+  seven.initialGuess(x.data());
+  try {
+    solver::warmStartFrom(seven, solver::solverStateOf(six, r), x, "runs/a/solver_state.bin");
+    FAIL() << "a state of another mesh was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("runs/a/solver_state.bin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("another NLP structure"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SolverState, AFileThatIsNotOneOrIsCutShortIsRefusedByName) {
+  tp::MirroredPeriodic p(0.5);
+  Transcription t(p, opts(4));
+  const solver::SolveResult r = solved(t);
+  ASSERT_TRUE(r.converged);
+  const std::string path = scratchFile("bad");
+  solver::writeSolverState(path, solver::solverStateOf(t, r));
+  const std::string good = readFile(path);
+  auto refusal = [&](const std::string& content) {
+    { std::ofstream(path, std::ios::binary) << content; }
+    try {
+      solver::readSolverState(path);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().file, path);
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "accepted";
+    return std::string();
+  };
+  EXPECT_NE(refusal(good.substr(0, good.size() - 8)).find("data bytes"), std::string::npos);
+  EXPECT_NE(refusal(good + "x").find("data bytes"), std::string::npos);
+  EXPECT_NE(refusal("time\tq\n0\t1\n").find("not a solver state"), std::string::npos);
+  EXPECT_NE(refusal("predgait solver state 1\nfingerprint zz\n").find("bad fingerprint"), std::string::npos);
+  EXPECT_NE(refusal("predgait solver state 1\n").find("truncated"), std::string::npos);
+  fs::remove(path);
+  // A missing file too.
+  EXPECT_THROW(solver::readSolverState(path), InputError);
+}
+
+TEST(SolverState, AWarmStartFromItsOwnSolutionConvergesAtOnce) {
+  tp::MirroredPeriodic p(0.5);
+  Transcription t(p, opts(8));
+  const solver::SolveResult cold = solved(t);
+  ASSERT_TRUE(cold.converged);
+  const std::string path = scratchFile("own");
+  solver::writeSolverState(path, solver::solverStateOf(t, cold));
+  const solver::SolveResult warmStart = solver::warmStartFrom(t, solver::readSolverState(path), cold.x, path);
+  solver::IpoptSolver s;
+  s.setProgressInterval(0);
+  s.setOption("tol", 1e-8);
+  s.setOption("warm_start_bound_push", 1e-9);
+  s.setOption("warm_start_mult_bound_push", 1e-9);
+  s.setOption("mu_init", 1e-9);
+  const solver::SolveResult again = s.solveWarm(t, warmStart);
+  EXPECT_TRUE(again.converged) << again.statusText;
+  EXPECT_LE(again.iterations, 3) << "cold: " << cold.iterations;
+  EXPECT_NEAR(again.objective, cold.objective, 1e-8 * std::max(1.0, std::abs(cold.objective)));
+  fs::remove(path);
+}
