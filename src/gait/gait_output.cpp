@@ -233,6 +233,7 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   j["froude"] = m.froude;
   j["alexander_stride_length"] = m.alexanderStrideLength;
   j["mechanical_cost_of_transport"] = m.mechanicalCostOfTransport;
+  if (m.metabolicCostOfTransport) j["metabolic_cost_of_transport"] = *m.metabolicCostOfTransport;
   j["percent_congruity"] = m.percentCongruity;
   j["alexander_stride_ratio"] = m.alexanderStrideLength > 0.0 ? m.strideLength / m.alexanderStrideLength : 0.0;
   if (m.mtpMotorMidstance) {

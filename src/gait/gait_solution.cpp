@@ -4,6 +4,7 @@
 
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
+#include "predgait/gait/goals/metabolic_energy_goal.hpp"
 #include "predgait/multibody/centroidal_momentum.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
@@ -149,6 +150,19 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
         if (node == joint) mtpContacts.push_back(c);
   }
   Eigen::VectorXd mtpExternal = Eigen::VectorXd::Zero(rows);
+  // The metabolic rate: the objective's metabolic_energy goal (its
+  // parameters), or PredSim's defaults where every MTU is Hill-type.
+  const MetabolicEnergyGoal* metabolic = nullptr;
+  for (int k = 0; k < problem.numGoals() && !metabolic; ++k)
+    metabolic = dynamic_cast<const MetabolicEnergyGoal*>(&problem.goal(k));
+  MetabolicEnergyGoal defaultMetabolic;
+  bool allHill = m > 0;
+  for (int i = 0; i < m; ++i) allHill = allHill && dyn.kind(i) != MusculoskeletalDynamics::MtuKind::Simple;
+  if (!metabolic && allHill) {
+    defaultMetabolic.bind(problem);
+    metabolic = &defaultMetabolic;
+  }
+  Eigen::VectorXd metabolicRate = Eigen::VectorXd::Zero(rows);
 
   for (int r = 0; r < rows; ++r) {
     Eigen::VectorXd xr = X.row(r).transpose(), ur = U.row(r).transpose();
@@ -163,6 +177,7 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
     in.normTendonForceRate = ur.data() + problem.activationRateControl(0) + m;
     in.motorActivation = xr.data() + problem.motorState(0);
     dyn.evaluate(in, d, false);
+    if (metabolic) metabolicRate[r] = metabolic->totalRate(GaitNode{problem, xr.data(), ur.data(), d});
     for (int j = 0; j < n; ++j) {
       s.coordinates.values(r, j) = in.q[j];
       s.speeds.values(r, j) = in.qdot[j];
@@ -295,6 +310,7 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
     }
   }
   mt.mechanicalCostOfTransport = integrate(time, actuatorPower) / (weight * mt.strideLength);
+  if (metabolic) mt.metabolicCostOfTransport = integrate(time, metabolicRate) / (model.totalMass() * mt.strideLength);
   mt.percentCongruity = percentCongruity(time, kineticRate, potentialRate);
   return s;
 }

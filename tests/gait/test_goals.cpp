@@ -13,6 +13,7 @@
 
 #include "predgait/core/error.hpp"
 #include "predgait/gait/gait_problem.hpp"
+#include "predgait/gait/gait_solution.hpp"
 #include "predgait/gait/gait_study.hpp"
 #include "predgait/gait/goals/body_point_goals.hpp"
 #include "predgait/gait/goals/coordinate_phase_goal.hpp"
@@ -479,4 +480,51 @@ TEST(Goals, ThePrintedCompositionReadsBackAsTheSame) {
   EXPECT_NE(defaults.find(R"({"goal": "joint_acceleration", "weight": 0.001, "divide_by": "distance"})"),
             std::string::npos)
       << defaults;
+}
+
+// The summary's metabolic cost of transport is the stride integral of the
+// metabolic_energy goal's own rate: with exponent 1 and no divisor the
+// goal's half-cycle integral I = ∫ (1/(N m)) Σ Ė_i dt, so over the stride
+// (two mirrored halves) COT = 2 N I / stride length. (The goal integrates
+// by the collocation quadrature, the summary by the trapezoidal rule over
+// the nodes: they agree to the quadrature error.) Absent for simple MTUs.
+TEST(Goals, MetabolicCostOfTransportIsTheStrideIntegralOfTheGoalsRate) {
+  const Loaded& b = biped();
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  s.objective = {std::make_shared<gait::MetabolicEnergyGoal>(1.0, 1.0, gait::DivideBy::None)};
+  const gait::GaitProblem problem(b.model, b.geometry, s);
+  predgait::ocp::TranscriptionOptions o = threeIntervals();
+  o.intervals = 12;
+  predgait::ocp::Transcription t(problem, o);
+  t.setInitialGuess(problem.coldStart());
+  Eigen::VectorXd z(t.numVariables());
+  t.initialGuess(z.data());
+  // Muscles at work: activations well above the cold start's minimum.
+  const predgait::ocp::Trajectory guess = t.unpack(z);
+  predgait::ocp::Trajectory working = guess;
+  for (int r = 0; r < working.numNodes(); ++r)
+    for (int i = 0; i < problem.dynamics().numMuscles(); ++i)
+      working.states(r, problem.activationState(i)) = 0.2 + 0.1 * std::sin(0.7 * i + 0.3 * r);
+  t.setInitialGuess(working);
+  t.initialGuess(z.data());
+  const predgait::ocp::Trajectory half = t.unpack(z);
+  const Eigen::VectorXd integrals = t.integrals(z.data());
+  const gait::GaitSolution sol = gait::buildGaitSolution(problem, half, integrals, gait::SolveSummary{});
+  ASSERT_TRUE(sol.metrics.metabolicCostOfTransport.has_value());
+  const double expected = 2.0 * problem.dynamics().numMuscles() * integrals[0] / sol.metrics.strideLength;
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(*sol.metrics.metabolicCostOfTransport, expected, 0.005 * expected);  // measured: 0.04 %
+
+  gait::GaitProblemSettings simple;
+  simple.targetSpeed = 1.2;
+  simple.muscles.model = gait::MuscleModel::Simple;
+  const gait::GaitProblem simpleProblem(b.model, b.geometry, simple);
+  predgait::ocp::Transcription ts(simpleProblem, threeIntervals());
+  ts.setInitialGuess(simpleProblem.coldStart());
+  Eigen::VectorXd zs(ts.numVariables());
+  ts.initialGuess(zs.data());
+  const gait::GaitSolution ss =
+      gait::buildGaitSolution(simpleProblem, ts.unpack(zs), ts.integrals(zs.data()), gait::SolveSummary{});
+  EXPECT_FALSE(ss.metrics.metabolicCostOfTransport.has_value());
 }

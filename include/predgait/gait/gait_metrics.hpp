@@ -36,6 +36,11 @@ struct GaitMetrics {
   double froude = 0.0;
   double hipHeight = 0.0;           ///< h used for the Froude number, m
   double mechanicalCostOfTransport = 0.0;
+  /// Hill-type MTUs only: the muscles' metabolic energy over the stride
+  /// (Bhargava et al. 2004, smoothed, with the metabolic_energy goal's
+  /// parameters, PredSim's defaults without one; basal rate excluded) per
+  /// body mass and distance, J kg^-1 m^-1. Absent for the simple MTU model.
+  std::optional<double> metabolicCostOfTransport;
   double percentCongruity = 0.0;    ///< %
   /// Alexander's dynamic-similarity stride: lambda = 2.3 h Fr^0.3.
   double alexanderStrideLength = 0.0;

@@ -96,30 +96,46 @@ void MetabolicEnergyGoal::bind(const GaitProblem& problem) {
   scale_ = terms_.empty() ? 1.0 : 1.0 / (static_cast<double>(terms_.size()) * problem.model().totalMass());
 }
 
-double MetabolicEnergyGoal::evaluate(const GaitNode& node, double* gradient) const {
+muscle::RecoveredExcitation MetabolicEnergyGoal::muscleRate(const Term& t, const GaitNode& node,
+                                                            muscle::MetabolicRateHill& rate) const {
   const GaitProblem& problem = node.problem;
+  const auto& mu = problem.dynamics().muscles()[t.muscle];
+  const muscle::MtuGeometry& g = node.dynamics.geometry[t.muscle];
+  const double a = node.x[problem.activationState(t.muscle)];
+  const auto e = muscle::smoothExcitationFromActivation(mu.timeConstants, a, node.u[problem.activationRateControl(t.muscle)]);
+  if (t.compliant) {
+    muscle::HillMtuInput in;
+    in.length = g.length;
+    in.lengtheningSpeed = g.lengtheningSpeed;
+    in.activation = a;
+    in.normTendonForce = node.x[problem.tendonState(t.muscle)];
+    in.normTendonForceRate = node.u[problem.tendonRateControl(t.muscle)];
+    muscle::metabolicRateHill(mu.hill, t.parameters, in, e.excitation, rate);
+  } else {
+    muscle::metabolicRateRigidTendon(mu.hill, t.parameters, g.length, g.lengtheningSpeed, a, e.excitation, rate);
+  }
+  return e;
+}
+
+double MetabolicEnergyGoal::totalRate(const GaitNode& node) const {
+  double sum = 0.0;
+  muscle::MetabolicRateHill rate;
+  for (const Term& t : terms_) {
+    muscleRate(t, node, rate);
+    sum += rate.total;
+  }
+  return sum;
+}
+
+double MetabolicEnergyGoal::evaluate(const GaitNode& node, double* gradient) const {
   const MusculoskeletalDynamics::Data& d = node.dynamics;
-  const auto& muscles = problem.dynamics().muscles();
   const int nq = static_cast<int>(coordinates_.size());
   if (gradient) std::fill(gradient, gradient + columns_.size(), 0.0);
   double sum = 0.0;
   muscle::MetabolicRateHill rate;
   for (const Term& t : terms_) {
-    const auto& mu = muscles[t.muscle];
     const muscle::MtuGeometry& g = d.geometry[t.muscle];
-    const double a = node.x[problem.activationState(t.muscle)];
-    const auto e = muscle::smoothExcitationFromActivation(mu.timeConstants, a, node.u[problem.activationRateControl(t.muscle)]);
-    if (t.compliant) {
-      muscle::HillMtuInput in;
-      in.length = g.length;
-      in.lengtheningSpeed = g.lengtheningSpeed;
-      in.activation = a;
-      in.normTendonForce = node.x[problem.tendonState(t.muscle)];
-      in.normTendonForceRate = node.u[problem.tendonRateControl(t.muscle)];
-      muscle::metabolicRateHill(mu.hill, t.parameters, in, e.excitation, rate);
-    } else {
-      muscle::metabolicRateRigidTendon(mu.hill, t.parameters, g.length, g.lengtheningSpeed, a, e.excitation, rate);
-    }
+    const muscle::RecoveredExcitation e = muscleRate(t, node, rate);
     const auto power = goal_support::power(rate.total, exponent);
     sum += power.value;
     if (!gradient) continue;

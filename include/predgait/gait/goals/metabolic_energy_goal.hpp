@@ -21,6 +21,9 @@ public:
   std::vector<GoalParameter> parameters() const override;
   void bind(const GaitProblem& problem) override;
   double evaluate(const GaitNode& node, double* gradient) const override;
+  /// Σ_i Ė_i at the node, W: the muscles' total metabolic rate (the basal
+  /// rate excluded), for the metabolic cost of transport. After bind().
+  double totalRate(const GaitNode& node) const;
 
   double exponent;
   /// Every MTU's parameters unless overridden below (slow-twitch fraction
@@ -41,6 +44,8 @@ private:
     std::vector<int> qSlot;  ///< per spanned coordinate: gradient slot of q (its qdot slot follows at +numQ)
     int aSlot = -1, rateSlot = -1, fSlot = -1, fRateSlot = -1;
   };
+  // Ė_i of one MTU at the node, and the excitation recovered for it.
+  muscle::RecoveredExcitation muscleRate(const Term& t, const GaitNode& node, muscle::MetabolicRateHill& rate) const;
   std::vector<Term> terms_;
   std::vector<int> coordinates_;  ///< the spanned coordinates, q slots 0..n-1, qdot slots n..2n-1
   double scale_ = 1.0;            ///< 1 / (N m_body)
