@@ -41,6 +41,7 @@
 #include "predgait/opensim/osim_importer.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
 #include "predgait_support/reference_data.hpp"
+#include "kkt_structure.hpp"
 
 namespace {
 
@@ -154,6 +155,12 @@ std::vector<Config> configs() {
   opt("exact-probing", "exact Hessian, mu_oracle probing", {exact, {"mu_oracle", "probing"}});
   opt("nlp-scaling-none", "nlp_scaling_method none (default gradient-based)", {{"nlp_scaling_method", "none"}});
   opt("mu-init-1e-2", "mu_init 1e-2 (default 0.1)", {{"mu_init", "1e-2"}});
+  // Acceptable-point termination: Ipopt stops once acceptable_iter (15)
+  // successive iterates meet the looser tolerances (predgait counts
+  // Solved_To_Acceptable_Level as converged).
+  opt("acceptable-1e-3", "acceptable_tol 1e-3 (default 1e-6; tol is 1e-4)", {{"acceptable_tol", "1e-3"}});
+  opt("acceptable-1e-2-obj-1e-5", "acceptable_tol 1e-2 and acceptable_obj_change_tol 1e-5 (objective settled)",
+      {{"acceptable_tol", "1e-2"}, {"acceptable_obj_change_tol", "1e-5"}});
   // Ladder steps (issue 18: "a warm-started neighbouring speed in a ladder").
   auto step = [&](std::string name, std::string what, bool multipliers, std::vector<std::pair<std::string, std::string>> o) {
     Config k;
@@ -340,8 +347,26 @@ void printRow(const Row& r, const Row* base) {
   std::fflush(stdout);
 }
 
+// --kkt: no solve; the KKT system's size and what factorising it costs
+// under a fill-reducing and a banded ordering (kkt_structure.hpp).
+void reportKkt(const Problem& problem, int intervals) {
+  GaitStudy study;
+  problem.make(study);
+  study.meshIntervals = intervals;
+  study.progressInterval = 0;
+  GaitStudySetup setup(study);
+  const bench::KktStructure k = bench::analyseKkt(setup.transcription());
+  std::printf("%-16s %4d KKT dimension %d, %lld lower nonzeros; banded order's border: %d columns, %d rows\n",
+              problem.name.c_str(), intervals, k.dimension, k.lowerNonzeros, k.borderColumns, k.borderRows);
+  for (const bench::KktOrderingCost* c : {&k.amd, &k.banded})
+    std::printf("%-16s %4d   %-7s L nonzeros %11lld  flops %9.3e  profile %11lld  half-band %6d  factor %7.3f s  solve %7.4f s\n",
+                problem.name.c_str(), intervals, c->ordering.c_str(), c->factorNonzeros, c->factorFlops, c->profile,
+                c->halfBandwidth, c->factorSeconds, c->solveSeconds);
+  std::fflush(stdout);
+}
+
 int usage() {
-  std::cerr << "usage: bench_solve [--problems P[:N],...] [--configs C,...] [--intervals N] [--threads N] [--max-cpu S] [--list]\n";
+  std::cerr << "usage: bench_solve [--problems P[:N],...] [--configs C,...] [--intervals N] [--threads N] [--max-cpu S] [--kkt] [--list]\n";
   return 2;
 }
 
@@ -358,6 +383,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> wantProblems = {"tinamou-hill:10", "tinamou-simple:10", "planar-walker:25", "opensim-2d:25"};
   std::vector<std::string> wantConfigs = {"defaults"};
   int intervalsOverride = 0, threads = 1;  // "one core"
+  bool kktOnly = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--list") {
@@ -366,6 +392,10 @@ int main(int argc, char** argv) {
       std::cout << "configurations:\n";
       for (const Config& c : candidates) std::cout << "  " << c.name << ": " << c.description << "\n";
       return 0;
+    }
+    if (a == "--kkt") {
+      kktOnly = true;
+      continue;
     }
     if (i + 1 >= argc) return usage();
     const std::string v = argv[++i];
@@ -410,6 +440,10 @@ int main(int argc, char** argv) {
     GaitStudy probe;
     if (!it->make(probe)) {
       std::printf("%-16s %4d skipped: reference data not found (PREDGAIT_REFERENCE_DATA)\n", name.c_str(), intervals);
+      continue;
+    }
+    if (kktOnly) {
+      reportKkt(*it, intervals);
       continue;
     }
     // The first configuration named is the baseline of the ratios.
