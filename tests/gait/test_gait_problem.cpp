@@ -229,6 +229,11 @@ TEST(GaitStudyFile, BadContentIsAClearError) {
                        "lower bound above upper");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "initial_guess": "missing.sto"})",
                        "cannot read the guess file");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "warm_start": "duals"})",
+                       "\"warm_start\">: must be \"point\" or \"multipliers\"");
+  expectStudyFileError(
+      R"({"model": "biped3d/biped3d.urdf", "speed": 1, "warm_start": "multipliers", "mesh": {"intervals": 10, "continuation": [4]}})",
+      "cannot be combined with mesh.continuation");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "muscle_model": "thelen"})", "hill");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": "fast"})", "finite number");
 }
