@@ -60,26 +60,33 @@ inline double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Factorises P K Pᵀ (P given as the new position of each old index, or
-// Eigen's AMD when `permutation` is empty) and measures the factor.
+// Factorises a lower-triangle matrix with `Ldlt` (an Eigen SimplicialLDLT
+// with its ordering) and measures the factor and one solve.
+template <class Ldlt>
+void measureFactor(const SparseMatrix& lower, KktOrderingCost& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Ldlt ldlt(lower);
+  c.factorSeconds = secondsSince(t0);
+  const SparseMatrix l = ldlt.matrixL();
+  for (int j = 0; j < l.outerSize(); ++j) {
+    const long long cj = l.col(j).nonZeros() - 1;  // the unit diagonal is stored
+    c.factorNonzeros += cj;
+    c.factorFlops += static_cast<double>(cj) * static_cast<double>(cj);
+  }
+  const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(lower.rows(), 1.0, 2.0);
+  const auto t1 = std::chrono::steady_clock::now();
+  const Eigen::VectorXd x = ldlt.solve(rhs);
+  c.solveSeconds = secondsSince(t1);
+  (void)x;
+}
+
+// Factorises P K Pᵀ (P given as the new position of each old index), or K
+// under Eigen's AMD when `newIndex` is empty.
 inline KktOrderingCost factorise(const SparseMatrix& k, const std::vector<int>& newIndex, const std::string& name) {
   KktOrderingCost c;
   c.ordering = name;
-  const auto t0 = std::chrono::steady_clock::now();
-  Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(k.rows(), 1.0, 2.0);
   if (newIndex.empty()) {
-    Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(k);
-    c.factorSeconds = secondsSince(t0);
-    const SparseMatrix l = ldlt.matrixL();
-    for (int j = 0; j < l.outerSize(); ++j) {
-      const long long cj = l.col(j).nonZeros() - 1;  // the unit diagonal is stored
-      c.factorNonzeros += cj;
-      c.factorFlops += static_cast<double>(cj) * static_cast<double>(cj);
-    }
-    const auto t1 = std::chrono::steady_clock::now();
-    const Eigen::VectorXd x = ldlt.solve(rhs);
-    c.solveSeconds = secondsSince(t1);
-    (void)x;
+    measureFactor<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>>(k, c);
     return c;
   }
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p(k.rows());
@@ -93,19 +100,7 @@ inline KktOrderingCost factorise(const SparseMatrix& k, const std::vector<int>& 
   for (int j = 0; j < lowerPk.outerSize(); ++j)
     for (SparseMatrix::InnerIterator it(lowerPk, j); it; ++it) first[it.row()] = std::min(first[it.row()], j);
   for (int i = 0; i < k.rows(); ++i) c.profile += i - first[i];
-  const auto t1 = std::chrono::steady_clock::now();
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt(lowerPk);
-  c.factorSeconds = secondsSince(t1);
-  const SparseMatrix l = ldlt.matrixL();
-  for (int j = 0; j < l.outerSize(); ++j) {
-    const long long cj = l.col(j).nonZeros() - 1;
-    c.factorNonzeros += cj;
-    c.factorFlops += static_cast<double>(cj) * static_cast<double>(cj);
-  }
-  const auto t2 = std::chrono::steady_clock::now();
-  const Eigen::VectorXd x = ldlt.solve(rhs);
-  c.solveSeconds = secondsSince(t2);
-  (void)x;
+  measureFactor<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>>(lowerPk, c);
   return c;
 }
 

@@ -3,8 +3,17 @@
 #include <cmath>
 
 #include "predgait/ocp/problem.hpp"
+#include "predgait/ocp/transcription.hpp"
 
 namespace predgait::ocp::testing {
+
+/// A Radau-3 mesh of `intervals` evaluated on one thread (the solver tests').
+inline TranscriptionOptions oneThreadMesh(int intervals) {
+  TranscriptionOptions o;
+  o.intervals = intervals;
+  o.threads = 1;
+  return o;
+}
 
 /// Rest-to-rest double integrator, x'' = u on [0, 1], x: 0 -> 1, minimum
 /// ∫ u² dt. Optimum u = 6 - 12 t, x = 3t² - 2t³, cost 12. In the implicit

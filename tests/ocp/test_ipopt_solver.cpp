@@ -16,12 +16,7 @@ namespace tp = predgait::ocp::testing;
 
 namespace {
 
-TranscriptionOptions opts(int intervals = 10) {
-  TranscriptionOptions o;
-  o.intervals = intervals;
-  o.threads = 1;
-  return o;
-}
+TranscriptionOptions opts(int intervals = 10) { return tp::oneThreadMesh(intervals); }
 
 std::string optionValue(const solver::IpoptSolver& s, const std::string& name) {
   for (const auto& [n, v] : s.options())

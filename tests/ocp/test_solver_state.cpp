@@ -22,12 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-TranscriptionOptions opts(int intervals) {
-  TranscriptionOptions o;
-  o.intervals = intervals;
-  o.threads = 1;
-  return o;
-}
+TranscriptionOptions opts(int intervals) { return tp::oneThreadMesh(intervals); }
 
 std::string scratchFile(const std::string& name) {
   return (fs::temp_directory_path() / ("predgait_state_" + name + "_" + std::to_string(::getpid()))).string();
@@ -38,6 +33,16 @@ solver::SolveResult solved(Transcription& t) {
   s.setProgressInterval(0);
   s.setOption("tol", 1e-8);
   return s.solve(t);
+}
+
+// A converged solve of `t` whose state is written to a scratch file `name`;
+// returns the file's path.
+std::string solvedStateFile(Transcription& t, const std::string& name, solver::SolveResult& r) {
+  r = solved(t);
+  EXPECT_TRUE(r.converged) << r.statusText;
+  const std::string path = scratchFile(name);
+  solver::writeSolverState(path, solver::solverStateOf(t, r));
+  return path;
 }
 
 }  // namespace
@@ -96,10 +101,8 @@ TEST(SolverState, TheFingerprintTellsMeshesApart) {
 TEST(SolverState, AFileThatIsNotOneOrIsCutShortIsRefusedByName) {
   tp::MirroredPeriodic p(0.5);
   Transcription t(p, opts(4));
-  const solver::SolveResult r = solved(t);
-  ASSERT_TRUE(r.converged);
-  const std::string path = scratchFile("bad");
-  solver::writeSolverState(path, solver::solverStateOf(t, r));
+  solver::SolveResult r;
+  const std::string path = solvedStateFile(t, "bad", r);
   const std::string good = readFile(path);
   auto refusal = [&](const std::string& content) {
     { std::ofstream(path, std::ios::binary) << content; }
@@ -125,10 +128,9 @@ TEST(SolverState, AFileThatIsNotOneOrIsCutShortIsRefusedByName) {
 TEST(SolverState, AWarmStartFromItsOwnSolutionConvergesAtOnce) {
   tp::MirroredPeriodic p(0.5);
   Transcription t(p, opts(8));
-  const solver::SolveResult cold = solved(t);
+  solver::SolveResult cold;
+  const std::string path = solvedStateFile(t, "own", cold);
   ASSERT_TRUE(cold.converged);
-  const std::string path = scratchFile("own");
-  solver::writeSolverState(path, solver::solverStateOf(t, cold));
   const solver::SolveResult warmStart = solver::warmStartFrom(t, solver::readSolverState(path), cold.x, path);
   solver::IpoptSolver s;
   s.setProgressInterval(0);
