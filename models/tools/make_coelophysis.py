@@ -1019,15 +1019,7 @@ def doc(fit_table_file=None):
     a("")
     a("## Fit quality")
     a("")
-    a(FIT_BEGIN)
-    a(fit_section(fit_table_file))
-    a(FIT_END)
-    a("")
-    a("## Where the reconstruction is weakest")
-    a("")
-    for w in WEAKEST:
-        a("* " + w)
-    a("")
+    T.doc_tail(a, fit_section(fit_table_file), WEAKEST)
     return "\n".join(L)
 
 
@@ -1092,26 +1084,7 @@ def write_variants():
 
 
 def main(argv):
-    if "--report" in argv:
-        print_report()
-        return 0
-    fit_table = None
-    if "--fit-table" in argv:
-        i = argv.index("--fit-table")
-        if i + 1 >= len(argv):
-            print("--fit-table needs a file", file=sys.stderr)
-            return 2
-        fit_table = argv[i + 1]
-    os.makedirs(os.path.dirname(URDF_PATH), exist_ok=True)
-    with open(URDF_PATH, "w") as out:
-        out.write(urdf())
-    print("wrote", os.path.relpath(URDF_PATH, ROOT))
-    text = doc(fit_table)
-    with open(DOC_PATH, "w") as out:
-        out.write(text)
-    print("wrote", os.path.relpath(DOC_PATH, ROOT))
-    write_variants()
-    return 0
+    return T.generator_main(argv, urdf, doc, print_report, URDF_PATH, DOC_PATH, then=write_variants)
 
 
 if __name__ == "__main__":

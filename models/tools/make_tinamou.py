@@ -1087,16 +1087,22 @@ def doc(fit_table_file=None):
       "6 at most (IC and ILPR 6, AMB 5, 14 MTUs 4, the rest 3; about 5 s for all 72 against 2 s at the default), "
       "so a tighter tolerance is cheap for the tinamou and worth considering for its solves.")
     a("")
+    doc_tail(a, fit_section(fit_table_file), WEAKEST)
+    return "\n".join(L)
+
+
+def doc_tail(a, fit_table_text, weakest):
+    """The end every model page shares: the fit table between its markers (replaced by --fit-table), then
+    the list of where the reconstruction is weakest."""
     a(FIT_BEGIN)
-    a(fit_section(fit_table_file))
+    a(fit_table_text)
     a(FIT_END)
     a("")
     a("## Where the reconstruction is weakest")
     a("")
-    for w in WEAKEST:
+    for w in weakest:
         a("* " + w)
     a("")
-    return "\n".join(L)
 
 
 RANGE_SOURCE = {
@@ -1128,9 +1134,12 @@ WEAKEST = [
 ]
 
 
-def main(argv):
+def generator_main(argv, urdf_text, doc_text, report, urdf_path, doc_path, then=None):
+    """The command line every model generator shares: --report prints the checks; otherwise the URDF and
+    its documentation page are written (the page's fit table from --fit-table FILE, if given), then
+    `then()` writes whatever else the model has."""
     if "--report" in argv:
-        print_report()
+        report()
         return 0
     fit_table = None
     if "--fit-table" in argv:
@@ -1139,15 +1148,21 @@ def main(argv):
             print("--fit-table needs a file", file=sys.stderr)
             return 2
         fit_table = argv[i + 1]
-    os.makedirs(os.path.dirname(URDF_PATH), exist_ok=True)
-    with open(URDF_PATH, "w") as out:
-        out.write(urdf())
-    text = doc(fit_table)
-    with open(DOC_PATH, "w") as out:
+    os.makedirs(os.path.dirname(urdf_path), exist_ok=True)
+    with open(urdf_path, "w") as out:
+        out.write(urdf_text())
+    print("wrote", os.path.relpath(urdf_path, ROOT))
+    text = doc_text(fit_table)
+    with open(doc_path, "w") as out:
         out.write(text)
-    print("wrote", os.path.relpath(URDF_PATH, ROOT))
-    print("wrote", os.path.relpath(DOC_PATH, ROOT))
+    print("wrote", os.path.relpath(doc_path, ROOT))
+    if then:
+        then()
     return 0
+
+
+def main(argv):
+    return generator_main(argv, urdf, doc, print_report, URDF_PATH, DOC_PATH)
 
 
 if __name__ == "__main__":
