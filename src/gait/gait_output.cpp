@@ -195,6 +195,11 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
                         {"solve_time_s", c.solveSeconds}});
     j["mesh_continuation"] = stages;
   }
+  if (!s.solve.largestDualResiduals.empty()) {
+    nlohmann::json worst = nlohmann::json::array();
+    for (const auto& [name, value] : s.solve.largestDualResiduals) worst.push_back({{"variable", name}, {"residual", value}});
+    j["largest_dual_residuals"] = worst;
+  }
   j["mesh_intervals"] = s.solve.meshIntervals;
   j["scheme"] = s.solve.scheme;
   j["variables"] = s.solve.variables;

@@ -662,6 +662,10 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);
   if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
 
+  // Ipopt reports multipliers once it has iterated; a solve refused at its
+  // start has none.
+  const bool hasMultipliers = result.x.size() == nlp.numVariables() && result.lambda.size() == nlp.numConstraints() &&
+                              result.zLower.size() == nlp.numVariables() && result.zUpper.size() == nlp.numVariables();
   SolveSummary summary;
   summary.status = result.statusText;
   summary.converged = result.converged;
@@ -677,12 +681,18 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   summary.constraints = nlp.numConstraints();
   summary.jacobianNonzeros = nlp.numJacobianNonzeros();
   summary.continuation = stages;
+  if (!result.converged && hasMultipliers) {
+    for (const solver::DualResidual& d : solver::largestDualResiduals(nlp, solver::solverStateOf(nlp, result), 10))
+      summary.largestDualResiduals.push_back({nlp.variableName(d.variable), d.value});
+    log << "predgait: largest stationarity residuals (grad f + J^T lambda - z_L + z_U) at the last iterate:\n";
+    for (const auto& [name, value] : summary.largestDualResiduals) log << "  " << value << "  " << name << "\n";
+  }
   const ocp::Trajectory half = nlp.unpack(result.x);
   const Eigen::VectorXd integrals = nlp.integrals(result.x.data());
   GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);
   // The multipliers too, for a later warm start (a solve that stopped
   // before Ipopt reported any has none to keep).
-  if (result.lambda.size() == nlp.numConstraints() && result.zLower.size() == nlp.numVariables())
+  if (hasMultipliers)
     solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, solver::solverStateOf(nlp, result));
   writeGaitSolution(solution, setup.problem(), folder.staging());
   solution.resultsFolder = folder.commit(summary.converged);

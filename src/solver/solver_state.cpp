@@ -1,5 +1,7 @@
 #include "predgait/solver/solver_state.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <sstream>
@@ -147,6 +149,35 @@ SolveResult warmStartFrom(const Nlp& nlp, const SolverState& previous, const Eig
   r.zLower = previous.zLower;
   r.zUpper = previous.zUpper;
   return r;
+}
+
+std::vector<DualResidual> largestDualResiduals(Nlp& nlp, const SolverState& state, int count) {
+  const int n = nlp.numVariables();
+  if (state.x.size() != n || state.lambda.size() != nlp.numConstraints() || state.zLower.size() != n ||
+      state.zUpper.size() != n)
+    throw Error("dual residuals: the state does not match the NLP's sizes");
+  Eigen::VectorXd r(n);
+  nlp.gradient(state.x.data(), r.data());
+  std::vector<double> values(nlp.jacobianRows().size());
+  nlp.jacobian(state.x.data(), values.data());
+  for (size_t k = 0; k < values.size(); ++k)
+    r[nlp.jacobianCols()[k]] += values[k] * state.lambda[nlp.jacobianRows()[k]];
+  r += state.zUpper - state.zLower;
+  // Fixed variables are parameters to Ipopt (fixed_variable_treatment
+  // make_parameter): they have no stationarity condition.
+  std::vector<double> lower(n), upper(n);
+  nlp.variableBounds(lower.data(), upper.data());
+  std::vector<DualResidual> all;
+  all.reserve(n);
+  for (int j = 0; j < n; ++j)
+    if (lower[j] != upper[j]) all.push_back({j, r[j]});
+  const auto larger = [](const DualResidual& a, const DualResidual& b) {
+    return std::abs(a.value) != std::abs(b.value) ? std::abs(a.value) > std::abs(b.value) : a.variable < b.variable;
+  };
+  const int keep = std::max(0, std::min<int>(count, static_cast<int>(all.size())));
+  std::partial_sort(all.begin(), all.begin() + keep, all.end(), larger);
+  all.resize(keep);
+  return all;
 }
 
 }  // namespace predgait::solver

@@ -4,6 +4,7 @@
 // is written. Also: a solve cut short still writes its last iterate.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -122,6 +123,16 @@ TEST(PlanarWalker, AnUnfinishedSolveWritesItsLastIterate) {
   EXPECT_FALSE(summary["converged"].get<bool>());
   EXPECT_EQ(summary["status"].get<std::string>(), "Maximum_Iterations_Exceeded");
   EXPECT_TRUE(fs::exists(out / "half_cycle.sto"));
+  // Where it is stuck: the largest stationarity residuals, named, largest
+  // first (three iterations in, far from stationary).
+  ASSERT_TRUE(summary.contains("largest_dual_residuals"));
+  const auto& worst = summary["largest_dual_residuals"];
+  ASSERT_EQ(worst.size(), 10u);
+  for (size_t k = 0; k + 1 < worst.size(); ++k)
+    EXPECT_GE(std::abs(worst[k]["residual"].get<double>()), std::abs(worst[k + 1]["residual"].get<double>()));
+  EXPECT_NE(worst[0]["variable"].get<std::string>().find(" node "), std::string::npos) << worst.dump();
+  EXPECT_GT(std::abs(worst[0]["residual"].get<double>()), 1e-3);
+  EXPECT_NE(log.str().find("largest stationarity residuals"), std::string::npos);
 }
 
 // "warm_start": "multipliers": a results folder keeps the final point and

@@ -144,3 +144,28 @@ TEST(SolverState, AWarmStartFromItsOwnSolutionConvergesAtOnce) {
   EXPECT_NEAR(again.objective, cold.objective, 1e-8 * std::max(1.0, std::abs(cold.objective)));
   fs::remove(path);
 }
+
+// The stationarity residual ∇f + Jᵀλ − z_L + z_U vanishes at a converged
+// solution (so the signs are Ipopt's), and is large at a point that is not
+// one: the multipliers of the solution at another point.
+TEST(SolverState, TheDualResidualVanishesAtTheSolutionOnly) {
+  tp::MirroredPeriodic p(0.5);
+  Transcription t(p, opts(6));
+  const solver::SolveResult r = solved(t);
+  ASSERT_TRUE(r.converged);
+  solver::SolverState state = solver::solverStateOf(t, r);
+  const std::vector<solver::DualResidual> atSolution = solver::largestDualResiduals(t, state, 5);
+  ASSERT_EQ(atSolution.size(), 5u);
+  EXPECT_LT(std::abs(atSolution[0].value), 1e-6) << t.variableName(atSolution[0].variable);
+  for (size_t k = 0; k + 1 < atSolution.size(); ++k)
+    EXPECT_GE(std::abs(atSolution[k].value), std::abs(atSolution[k + 1].value));
+  state.x *= 0.5;
+  state.x.array() += 0.1;
+  const std::vector<solver::DualResidual> elsewhere = solver::largestDualResiduals(t, state, 1);
+  ASSERT_EQ(elsewhere.size(), 1u);
+  EXPECT_GT(std::abs(elsewhere[0].value), 1e-3);
+  // Flipping the constraint multipliers' sign breaks it too (the convention matters).
+  state = solver::solverStateOf(t, r);
+  state.lambda = -state.lambda;
+  EXPECT_GT(std::abs(solver::largestDualResiduals(t, state, 1)[0].value), 1e-3);
+}

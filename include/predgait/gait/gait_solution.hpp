@@ -41,6 +41,10 @@ struct SolveSummary {
     double solveSeconds = 0.0;
   };
   std::vector<Stage> continuation;
+  /// A solve that did not converge: the variables (by name) carrying the
+  /// largest entries of the stationarity residual ∇f + Jᵀλ − z_L + z_U at
+  /// its last iterate, largest first (solver::largestDualResiduals).
+  std::vector<std::pair<std::string, double>> largestDualResiduals;
 };
 
 struct GaitSolution {

@@ -7,6 +7,7 @@
 // docs/performance.md ("Warm starts in a ladder") has what that saves.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -46,5 +47,18 @@ SolverState readSolverState(const std::string& path);
 /// `source` when the fingerprints differ.
 SolveResult warmStartFrom(const Nlp& nlp, const SolverState& previous, const Eigen::VectorXd& x,
                           const std::string& source);
+
+/// One entry of the stationarity residual r = ∇f(x) + J(x)ᵀλ − z_L + z_U
+/// (Ipopt's dual infeasibility, in NLP units, before Ipopt's scaling).
+struct DualResidual {
+  int variable = -1;
+  double value = 0.0;
+};
+
+/// The `count` entries of r at `state` largest in magnitude, largest first
+/// (ties by variable index), over the variables that are not fixed (Ipopt
+/// takes those as parameters): where a solve that stalls on its dual
+/// infeasibility is stuck.
+std::vector<DualResidual> largestDualResiduals(Nlp& nlp, const SolverState& state, int count);
 
 }  // namespace predgait::solver
