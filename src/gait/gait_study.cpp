@@ -259,6 +259,17 @@ public:
     for (size_t i = 0; i < list.size(); ++i) out.push_back(readBodyPoint(list[i], path(key) + "[" + std::to_string(i) + "]", true));
     return out;
   }
+  std::vector<std::string> names(const std::string& key) const override {
+    std::vector<std::string> out;
+    if (!entry_.contains(key)) return out;
+    const json& list = entry_.at(key);
+    if (!list.is_array()) fail(key, "must be a list of names");
+    for (const json& v : list) {
+      if (!v.is_string()) fail(key, "must be a list of names");
+      out.push_back(v.get<std::string>());
+    }
+    return out;
+  }
   std::map<std::string, std::map<std::string, double>> numberTable(
       const std::string& key, const std::vector<std::string>& allowed) const override {
     const json& table = entry_.at(key);

@@ -528,3 +528,40 @@ TEST(Goals, MetabolicCostOfTransportIsTheStrideIntegralOfTheGoalsRate) {
       gait::buildGaitSolution(simpleProblem, ts.unpack(zs), ts.integrals(zs.data()), gait::SolveSummary{});
   EXPECT_FALSE(ss.metrics.metabolicCostOfTransport.has_value());
 }
+
+// joint_acceleration's "exclude": the mean runs over the other coordinates
+// only (PredSim leaves the arms out); an unknown name is refused by name.
+TEST(Goals, JointAccelerationLeavesOutTheExcludedCoordinates) {
+  const Loaded& b = biped();
+  const predgait::Model& m = b.model;
+  gait::GaitProblemSettings s;
+  s.targetSpeed = 1.2;
+  auto all = std::make_shared<gait::JointAccelerationGoal>(1.0);
+  auto some = std::make_shared<gait::JointAccelerationGoal>(1.0);
+  some->excluded = {"knee_angle_r", "pelvis_ty"};
+  s.objective = {all, some};
+  const gait::GaitProblem problem(m, b.geometry, s);
+  Eigen::VectorXd x = problem.coldStart().states.row(0).transpose();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(problem.numControls());
+  double sumAll = 0.0, sumSome = 0.0;
+  for (int j = 0; j < m.numCoordinates(); ++j) {
+    u[problem.qddotControl(j)] = 0.3 + 0.7 * j;
+    const double a = u[problem.qddotControl(j)] / problem.accelerationUnit(j);
+    sumAll += a * a;
+    if (m.coordinates()[j].name != "knee_angle_r" && m.coordinates()[j].name != "pelvis_ty") sumSome += a * a;
+  }
+  const NodeValues v = evaluateNode(problem, x, u);
+  EXPECT_NEAR(v.L[0], sumAll / m.numCoordinates(), 1e-12 * v.L[0]);
+  EXPECT_NEAR(v.L[1], sumSome / (m.numCoordinates() - 2), 1e-12 * v.L[1]);
+  EXPECT_NE(v.L[0], v.L[1]);
+
+  auto unknown = std::make_shared<gait::JointAccelerationGoal>(1.0);
+  unknown->excluded = {"arm_rot_r"};
+  s.objective = {unknown};
+  try {
+    gait::GaitProblem bad(m, b.geometry, s);
+    ADD_FAILURE() << "an unknown coordinate was accepted";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("arm_rot_r"), std::string::npos) << e.what();
+  }
+}

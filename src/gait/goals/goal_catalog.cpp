@@ -61,7 +61,12 @@ const std::vector<GoalKind>& goalCatalog() {
            }
          return g;
        }},
-      {"joint_acceleration", {}, [](const GoalFields&) { return std::make_shared<JointAccelerationGoal>(); }},
+      {"joint_acceleration", {"exclude"},
+       [](const GoalFields& f) {
+         auto g = std::make_shared<JointAccelerationGoal>();
+         g->excluded = f.names("exclude");
+         return g;
+       }},
       {"slack", {}, [](const GoalFields&) { return std::make_shared<SlackControlGoal>(); }},
       {"passive_torque", {}, [](const GoalFields&) { return std::make_shared<PassiveTorqueGoal>(); }},
       {"midline", {"points"},

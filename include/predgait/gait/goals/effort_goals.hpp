@@ -68,10 +68,16 @@ public:
   explicit JointAccelerationGoal(double weight = 1e-3, DivideBy d = DivideBy::Distance);
   std::string label() const override { return "joint acceleration"; }
   std::string formula() const override;
+  std::vector<GoalParameter> parameters() const override;
   void bind(const GaitProblem& problem) override;
   double evaluate(const GaitNode& node, double* gradient) const override;
 
+  /// Coordinates left out of the mean (PredSim leaves out the arms); each
+  /// must be a coordinate of the model.
+  std::vector<std::string> excluded;
+
 private:
+  std::vector<int> coordinate_;  ///< the coordinates in the mean
   std::vector<double> unit_;
 };
 

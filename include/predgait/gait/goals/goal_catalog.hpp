@@ -26,6 +26,8 @@ public:
   virtual BodyPoint bodyPoint(const std::string& key) const = 0;
   /// A list of {"link", "point", "weight"}, required.
   virtual std::vector<WeightedBodyPoint> weightedBodyPoints(const std::string& key) const = 0;
+  /// A list of names (strings); empty when the key is absent.
+  virtual std::vector<std::string> names(const std::string& key) const = 0;
   /// An object of objects of numbers, {"name": {"key": number, ...}, ...}
   /// (per-muscle parameters); each inner key must be one of `allowed`.
   virtual std::map<std::string, std::map<std::string, double>> numberTable(
