@@ -677,6 +677,8 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   // start has none.
   const bool hasMultipliers = result.x.size() == nlp.numVariables() && result.lambda.size() == nlp.numConstraints() &&
                               result.zLower.size() == nlp.numVariables() && result.zUpper.size() == nlp.numVariables();
+  const std::optional<solver::SolverState> state =
+      hasMultipliers ? std::optional<solver::SolverState>(solver::solverStateOf(nlp, result)) : std::nullopt;
   SolveSummary summary;
   summary.status = result.statusText;
   summary.converged = result.converged;
@@ -692,8 +694,8 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   summary.constraints = nlp.numConstraints();
   summary.jacobianNonzeros = nlp.numJacobianNonzeros();
   summary.continuation = stages;
-  if (!result.converged && hasMultipliers) {
-    for (const solver::DualResidual& d : solver::largestDualResiduals(nlp, solver::solverStateOf(nlp, result), 10))
+  if (!result.converged && state) {
+    for (const solver::DualResidual& d : solver::largestDualResiduals(nlp, *state, 10))
       summary.largestDualResiduals.push_back({nlp.variableName(d.variable), d.value});
     log << "predgait: largest stationarity residuals (grad f + J^T lambda - z_L + z_U) at the last iterate:\n";
     for (const auto& [name, value] : summary.largestDualResiduals) log << "  " << value << "  " << name << "\n";
@@ -703,8 +705,7 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);
   // The multipliers too, for a later warm start (a solve that stopped
   // before Ipopt reported any has none to keep).
-  if (hasMultipliers)
-    solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, solver::solverStateOf(nlp, result));
+  if (state) solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, *state);
   writeGaitSolution(solution, setup.problem(), folder.staging());
   solution.resultsFolder = folder.commit(summary.converged);
   if (solution.resultsFolder != folder.destination())
