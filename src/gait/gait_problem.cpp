@@ -67,13 +67,16 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
                 "\" (the forward translation)");
   if (model.coordinate(forward_).kind != AxisKind::Translation)
     throw Error("gait problem: the forward coordinate \"" + settings_.forwardCoordinate + "\" is not a translation");
-  for (const auto& [name, b] : settings_.coordinateBounds) {
-    if (model.findCoordinate(name) < 0)
-      throw Error("gait problem: bounds given for unknown coordinate \"" + name + "\"");
-    if (!(b.lower <= b.upper))
-      throw Error("gait problem: coordinate \"" + name + "\" has lower bound " + std::to_string(b.lower) +
-                  " above its upper bound " + std::to_string(b.upper));
-  }
+  for (const auto& [what, overrides] :
+       {std::pair{"", &settings_.coordinateBounds}, std::pair{"speed ", &settings_.speedBounds},
+        std::pair{"acceleration ", &settings_.accelerationBounds}})
+    for (const auto& [name, b] : *overrides) {
+      if (model.findCoordinate(name) < 0)
+        throw Error(std::string("gait problem: ") + what + "bounds given for unknown coordinate \"" + name + "\"");
+      if (!(b.lower <= b.upper))
+        throw Error("gait problem: coordinate \"" + name + "\" has " + what + "lower bound " +
+                    std::to_string(b.lower) + " above its upper bound " + std::to_string(b.upper));
+    }
   if (const std::string asymmetric = model.coupledAxesMirrorProblem(); !asymmetric.empty())
     throw Error("gait problem: the half cycle mirrors one side onto the other, but in model " + model.name() + " " +
                 asymmetric);
@@ -227,6 +230,7 @@ void GaitProblem::declareVariables() {
                         ? ocp::Bounds(-settings_.maxRotationalSpeed, settings_.maxRotationalSpeed)
                         : ocp::Bounds(-settings_.maxTranslationalSpeed, settings_.maxTranslationalSpeed);
     if (j == forward_) b = ocp::Bounds(-settings_.targetSpeed, 3.0 * settings_.targetSpeed);
+    if (auto it = settings_.speedBounds.find(c.name); it != settings_.speedBounds.end()) b = it->second;
     addState(c.name + "_speed", b);
   }
   for (const auto& mu : dynamics_.muscles()) addState(mu.name + "_activation", ocp::Bounds(settings_.minActivation, 1.0));
@@ -238,7 +242,10 @@ void GaitProblem::declareVariables() {
   for (int j = 0; j < n_; ++j) {
     const double a = mdl.coordinate(j).kind == AxisKind::Rotation ? settings_.maxRotationalAcceleration
                                                                   : settings_.maxTranslationalAcceleration;
-    addControl(mdl.coordinate(j).name + "_acceleration", ocp::Bounds(-a, a));
+    ocp::Bounds b(-a, a);
+    if (auto it = settings_.accelerationBounds.find(mdl.coordinate(j).name); it != settings_.accelerationBounds.end())
+      b = it->second;
+    addControl(mdl.coordinate(j).name + "_acceleration", b);
   }
   for (const auto& mu : dynamics_.muscles())
     addControl(mu.name + "_activation_rate",

@@ -346,9 +346,9 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   const json& j = r.root();
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
-               "path_constraints", "coordinate_bounds", "bounds", "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "threads",
-               "progress_interval", "ipopt", "geometry", "model_variant", "model_edits", "hip_height",
-               "left_right_differences", "comment"});
+               "path_constraints", "coordinate_bounds", "speed_bounds", "acceleration_bounds", "bounds",
+               "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "threads", "progress_interval",
+               "ipopt", "geometry", "model_variant", "model_edits", "hip_height", "left_right_differences", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
   s.modelFile = r.resolve(r.text(j, "model", "model", ""), true, "model");
@@ -401,9 +401,12 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   s.problem.muscles.simplePassiveStiffness = r.number(simple, "passive_stiffness", "simple_muscle.passive_stiffness",
                                                       s.problem.muscles.simplePassiveStiffness);
 
-  const json& cb = r.object(j, "coordinate_bounds");
-  for (auto it = cb.begin(); it != cb.end(); ++it)
-    s.problem.coordinateBounds[it.key()] = r.pair(it.value(), "coordinate_bounds." + it.key());
+  for (const auto& [key, overrides] :
+       {std::pair{"coordinate_bounds", &s.problem.coordinateBounds}, std::pair{"speed_bounds", &s.problem.speedBounds},
+        std::pair{"acceleration_bounds", &s.problem.accelerationBounds}}) {
+    const json& o = r.object(j, key);
+    for (auto it = o.begin(); it != o.end(); ++it) (*overrides)[it.key()] = r.pair(it.value(), key + ("." + it.key()));
+  }
 
   const json& b = r.object(j, "bounds");
   r.allowOnly(b, "bounds",

@@ -148,6 +148,12 @@ TEST(GaitProblem, BadSettingsAreClearErrorsBeforeSolving) {
   s.coordinateBounds["knee_angle_r"] = predgait::ocp::Bounds(1, 0);
   expectError(s, "lower bound");
   s = {};
+  s.speedBounds["no_such_joint"] = predgait::ocp::Bounds(-1, 1);
+  expectError(s, "speed bounds given for unknown coordinate \"no_such_joint\"");
+  s = {};
+  s.accelerationBounds["knee_angle_r"] = predgait::ocp::Bounds(10, -10);
+  expectError(s, "acceleration lower bound 10");
+  s = {};
   s.forwardCoordinate = "hip_flexion_r";
   expectError(s, "not a translation");
 }
@@ -181,6 +187,8 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
     "objective": [{"goal": "muscle_activation", "weight": 2, "exponent": 2},
                   {"goal": "midline", "divide_by": "duration", "points": [{"link": "foot_r", "point": [0.1, 0, 0], "weight": 2}]}],
     "coordinate_bounds": {"pelvis_ty": [0.5, 1.2]},
+    "speed_bounds": {"knee_angle_r": [-12, 10], "pelvis_tx": [0.1, 2.5]},
+    "acceleration_bounds": {"pelvis_ty": [-16, 17]},
     "half_cycle_duration": [0.2, 0.8], "ipopt": {"tol": 1e-3, "max_iter": 50, "mu_strategy": "monotone"},
     "path_constraints": [{"constraint": "foot_separation", "right": {"link": "foot_r"}, "left": {"link": "foot_l"}, "minimum": 0.04}]})";
   const gait::GaitStudy s = gait::readGaitStudyFile(f.string());
@@ -197,6 +205,17 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
   EXPECT_EQ(activation->weight, 2.0);
   EXPECT_EQ(activation->divideBy, gait::DivideBy::Distance);
   EXPECT_EQ(s.problem.coordinateBounds.at("pelvis_ty").upper, 1.2);
+  EXPECT_EQ(s.problem.speedBounds.at("knee_angle_r").lower, -12.0);
+  EXPECT_EQ(s.problem.accelerationBounds.at("pelvis_ty").upper, 17.0);
+  // They become the problem's bounds (the forward speed's as well).
+  const gait::GaitProblem problem(coupledBiped().model, coupledBiped().geometry, s.problem);
+  const int knee = problem.model().findCoordinate("knee_angle_r"), tx = problem.forwardCoordinate(),
+            ty = problem.model().findCoordinate("pelvis_ty");
+  EXPECT_EQ(problem.stateBounds(problem.qdotState(knee)).lower, -12.0);
+  EXPECT_EQ(problem.stateBounds(problem.qdotState(knee)).upper, 10.0);
+  EXPECT_EQ(problem.stateBounds(problem.qdotState(tx)).lower, 0.1);
+  EXPECT_EQ(problem.controlBounds(problem.qddotControl(ty)).lower, -16.0);
+  EXPECT_EQ(problem.controlBounds(problem.qddotControl(knee)).upper, problem.settings().maxRotationalAcceleration);
   EXPECT_EQ(s.problem.minDuration, 0.2);
   ASSERT_EQ(s.ipoptOptions.size(), 3u);
   const auto* midline = dynamic_cast<const gait::MidlineGoal*>(s.problem.objective[1].get());
@@ -227,6 +246,10 @@ TEST(GaitStudyFile, BadContentIsAClearError) {
                        "list of interval counts");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "coordinate_bounds": {"pelvis_ty": [2, 1]}})",
                        "lower bound above upper");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "speed_bounds": {"knee_angle_r": [1]}})",
+                       "speed_bounds.knee_angle_r");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "acceleration_bounds": [1, 2]})",
+                       "acceleration_bounds");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "initial_guess": "missing.sto"})",
                        "cannot read the guess file");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "warm_start": "duals"})",

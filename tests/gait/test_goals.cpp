@@ -146,6 +146,22 @@ TEST(Goals, TheDefaultObjectiveAndTheConstraintsAreTheRecordedOnes) {
 
 namespace {
 
+// joint_acceleration in PredSim's units (each acceleration over its own
+// bound), one coordinate left out.
+std::shared_ptr<const gait::Goal> boundUnitAcceleration() {
+  auto g = std::make_shared<gait::JointAccelerationGoal>(2e-2, gait::DivideBy::Duration);
+  g->unit = gait::JointAccelerationGoal::Unit::Bounds;
+  g->excluded = {"pelvis_tz"};
+  return g;
+}
+
+// ... and over two coordinates only.
+std::shared_ptr<const gait::Goal> twoCoordinateAcceleration() {
+  auto g = std::make_shared<gait::JointAccelerationGoal>(5e-3, gait::DivideBy::None);
+  g->included = {"knee_angle_l", "hip_flexion_r"};
+  return g;
+}
+
 // Every goal and constraint at once, with every divisor.
 gait::GaitProblemSettings everyGoal(gait::MuscleModel muscles) {
   gait::GaitProblemSettings s;
@@ -159,6 +175,8 @@ gait::GaitProblemSettings everyGoal(gait::MuscleModel muscles) {
                  std::make_shared<gait::MotorActivationGoal>(1.0, 2.0, gait::DivideBy::None),
                  std::make_shared<gait::MotorExcitationGoal>(2.0, 3.0, gait::DivideBy::Duration),
                  std::make_shared<gait::JointAccelerationGoal>(1e-3),
+                 boundUnitAcceleration(),
+                 twoCoordinateAcceleration(),
                  std::make_shared<gait::SlackControlGoal>(1e-5, gait::DivideBy::None),
                  std::make_shared<gait::PassiveTorqueGoal>(1e-3),
                  std::make_shared<gait::MidlineGoal>(
@@ -199,7 +217,7 @@ Eigen::VectorXd perturbed(predgait::ocp::Transcription& nlp, unsigned seed) {
 
 void checkEveryGoal(gait::MuscleModel muscles) {
   const gait::GaitProblem problem(biped().model, biped().geometry, everyGoal(muscles));
-  ASSERT_EQ(problem.numGoals(), muscles == gait::MuscleModel::Hill ? 10 : 9);
+  ASSERT_EQ(problem.numGoals(), muscles == gait::MuscleModel::Hill ? 12 : 11);
   ASSERT_EQ(problem.numConstraintGroups(), 4);
   predgait::ocp::Transcription nlp(problem, threeIntervals());
   nlp.setInitialGuess(problem.coldStart());
@@ -436,6 +454,10 @@ TEST(Goals, ProblemFileErrorsNameTheFileAndTheKey) {
   expectStudyFileError(problemFile(R"([{"goal": "muscle_activation", "divide_by": "distanse"}])"), "objective[0].divide_by");
   expectStudyFileError(problemFile(R"([{"goal": "muscle_activation", "exponet": 2}])"), "objective[0].exponet");
   expectStudyFileError(problemFile(R"([{"weight": 1}])"), "objective[0].goal");
+  expectStudyFileError(problemFile(R"([{"goal": "joint_acceleration", "unit": "scaled"}])"), "objective[0].unit");
+  expectStudyFileError(
+      problemFile(R"([{"goal": "joint_acceleration", "coordinates": ["knee_angle_r"], "exclude": ["knee_angle_l"]}])"),
+      "objective[0].coordinates");
   expectStudyFileError(problemFile(R"([])"), "objective");
   expectStudyFileError(problemFile(R"([{"goal": "midline", "points": [{"link": "head", "pont": [0, 0, 0]}]}])"),
                   "objective[0].points[0].pont");
@@ -531,6 +553,7 @@ TEST(Goals, MetabolicCostOfTransportIsTheStrideIntegralOfTheGoalsRate) {
 
 // joint_acceleration's "exclude": the mean runs over the other coordinates
 // only (PredSim leaves the arms out); an unknown name is refused by name.
+// Its "unit" "bounds" divides by each acceleration's bound.
 TEST(Goals, JointAccelerationLeavesOutTheExcludedCoordinates) {
   const Loaded& b = biped();
   const predgait::Model& m = b.model;
@@ -554,6 +577,38 @@ TEST(Goals, JointAccelerationLeavesOutTheExcludedCoordinates) {
   EXPECT_NEAR(v.L[0], sumAll / m.numCoordinates(), 1e-12 * v.L[0]);
   EXPECT_NEAR(v.L[1], sumSome / (m.numCoordinates() - 2), 1e-12 * v.L[1]);
   EXPECT_NE(v.L[0], v.L[1]);
+  // "coordinates": the mean over the named ones only.
+  gait::GaitProblemSettings si = s;
+  auto only = std::make_shared<gait::JointAccelerationGoal>(1.0);
+  only->included = {"knee_angle_r", "pelvis_ty"};
+  si.objective = {only};
+  const gait::GaitProblem included(m, b.geometry, si);
+  double sumOnly = 0.0;
+  for (const char* name : {"knee_angle_r", "pelvis_ty"}) {
+    const int j = m.findCoordinate(name);
+    const double a = u[included.qddotControl(j)] / included.accelerationUnit(j);
+    sumOnly += a * a;
+  }
+  EXPECT_NEAR(evaluateNode(included, x, u).L[0], sumOnly / 2, 1e-12 * sumOnly);
+
+  // Unit "bounds": each acceleration over the larger magnitude of its own
+  // bounds, here per-coordinate overrides (PredSim's scaling).
+  gait::GaitProblemSettings sb = s;
+  sb.accelerationBounds = {{"knee_angle_l", {-40.0, 25.0}}, {"pelvis_tx", {-3.0, 5.0}}};
+  auto scaled = std::make_shared<gait::JointAccelerationGoal>(1.0);
+  scaled->unit = gait::JointAccelerationGoal::Unit::Bounds;
+  sb.objective = {scaled};
+  const gait::GaitProblem bounded(m, b.geometry, sb);
+  double sumScaled = 0.0;
+  for (int j = 0; j < m.numCoordinates(); ++j) {
+    const predgait::ocp::Bounds bj = bounded.controlBounds(bounded.qddotControl(j));
+    const std::string& name = m.coordinates()[j].name;
+    if (name == "knee_angle_l") EXPECT_EQ(bj.lower, -40.0);
+    if (name == "pelvis_tx") EXPECT_EQ(bj.upper, 5.0);
+    const double a = u[bounded.qddotControl(j)] / std::max(-bj.lower, bj.upper);
+    sumScaled += a * a;
+  }
+  EXPECT_NEAR(evaluateNode(bounded, x, u).L[0], sumScaled / m.numCoordinates(), 1e-12 * sumScaled);
 
   auto unknown = std::make_shared<gait::JointAccelerationGoal>(1.0);
   unknown->excluded = {"arm_rot_r"};

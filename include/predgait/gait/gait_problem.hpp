@@ -45,6 +45,12 @@ struct GaitProblemSettings {
   PathConstraintList pathConstraints;
   /// Coordinate range overrides (rad or m) by name.
   std::map<std::string, ocp::Bounds> coordinateBounds;
+  /// Per-coordinate overrides of the speed (rad/s or m/s) and acceleration
+  /// (rad/s^2 or m/s^2) bounds below, by coordinate name. Like every bound
+  /// they also set the variable's scale (PredSim states such bounds per
+  /// coordinate, Default_Coordinate_Bounds.csv).
+  std::map<std::string, ocp::Bounds> speedBounds;
+  std::map<std::string, ocp::Bounds> accelerationBounds;
   /// Speed and acceleration bounds; <= 0 derives them from the hip height h
   /// by dynamic similarity (docs/gait-problem.md): |qdot| <= 6 sqrt(g/h)
   /// (rotations), sqrt(g h) (non-forward translations); |qddot| <= 150 g/h

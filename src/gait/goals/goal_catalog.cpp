@@ -61,10 +61,18 @@ const std::vector<GoalKind>& goalCatalog() {
            }
          return g;
        }},
-      {"joint_acceleration", {"exclude"},
+      {"joint_acceleration", {"coordinates", "exclude", "unit"},
        [](const GoalFields& f) {
          auto g = std::make_shared<JointAccelerationGoal>();
          g->excluded = f.names("exclude");
+         g->included = f.names("coordinates");
+         if (!g->included.empty() && !g->excluded.empty())
+           f.fail("coordinates", "cannot be given with \"exclude\": name the coordinates to include or to leave out");
+         const std::string unit = f.text("unit", "dynamic_similarity");
+         if (unit == "bounds")
+           g->unit = JointAccelerationGoal::Unit::Bounds;
+         else if (unit != "dynamic_similarity")
+           f.fail("unit", "must be \"dynamic_similarity\" (g/h, g) or \"bounds\" (each acceleration's bound)");
          return g;
        }},
       {"slack", {}, [](const GoalFields&) { return std::make_shared<SlackControlGoal>(); }},

@@ -1,6 +1,8 @@
 // joint_acceleration: mean over coordinates of (qddot / unit)^2, unit = g/h
-// for rotations and g for translations (dynamic similarity).
+// for rotations and g for translations (dynamic similarity), or the
+// acceleration's own bound magnitude (unit "bounds", PredSim's scaling).
 #include <algorithm>
+#include <cmath>
 
 #include "goal_support.hpp"
 #include "predgait/gait/gait_problem.hpp"
@@ -11,30 +13,61 @@ namespace predgait::gait {
 JointAccelerationGoal::JointAccelerationGoal(double weight, DivideBy d) : GoalOf("joint_acceleration", weight, d) {}
 
 std::string JointAccelerationGoal::formula() const {
-  return "mean over coordinates (but those excluded) of (q̈ / (g/h))² (rotations) or (q̈ / g)² (translations)";
+  const std::string over = included.empty() ? "mean over coordinates (but those excluded)" : "mean over the coordinates named";
+  if (unit == Unit::Bounds) return over + " of (q̈ / max |q̈ bound|)²";
+  return over + " of (q̈ / (g/h))² (rotations) or (q̈ / g)² (translations)";
 }
 
-std::vector<GoalParameter> JointAccelerationGoal::parameters() const {
-  if (excluded.empty()) return {};
+namespace {
+
+std::string nameList(const std::vector<std::string>& names) {
   std::string list = "[";
-  for (const std::string& name : excluded) list += (list.size() > 1 ? ", " : "") + goal_support::jsonString(name);
-  return {{"exclude", list + "]"}};
+  for (const std::string& name : names) list += (list.size() > 1 ? ", " : "") + goal_support::jsonString(name);
+  return list + "]";
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+std::vector<GoalParameter> JointAccelerationGoal::parameters() const {
+  std::vector<GoalParameter> p;
+  if (!included.empty()) p.push_back({"coordinates", nameList(included)});
+  if (!excluded.empty()) p.push_back({"exclude", nameList(excluded)});
+  if (unit == Unit::Bounds) p.push_back({"unit", goal_support::jsonString("bounds")});
+  return p;
 }
 
 void JointAccelerationGoal::bind(const GaitProblem& problem) {
   const Model& model = problem.model();
-  for (const std::string& name : excluded)
-    if (model.findCoordinate(name) < 0)
-      throw Error("gait problem: goal joint_acceleration excludes coordinate " + text::inQuotes(name) + ", which model " +
-                  model.name() + " does not have");
+  if (!included.empty() && !excluded.empty())
+    throw Error("gait problem: goal joint_acceleration names both the coordinates to include and those to exclude; "
+                "give one of the two");
+  for (const auto& [verb, names] : {std::pair{"excludes", &excluded}, std::pair{"includes", &included}})
+    for (const std::string& name : *names)
+      if (model.findCoordinate(name) < 0)
+        throw Error(std::string("gait problem: goal joint_acceleration ") + verb + " coordinate " +
+                    text::inQuotes(name) + ", which model " + model.name() + " does not have");
   columns_.clear();
   unit_.clear();
   coordinate_.clear();
   for (int j = 0; j < model.numCoordinates(); ++j) {
-    if (std::find(excluded.begin(), excluded.end(), model.coordinates()[j].name) != excluded.end()) continue;
+    const std::string& name = model.coordinates()[j].name;
+    if (contains(excluded, name) || (!included.empty() && !contains(included, name))) continue;
     coordinate_.push_back(j);
     columns_.push_back(problem.nodeU(problem.qddotControl(j)));
-    unit_.push_back(problem.accelerationUnit(j));
+    if (unit == Unit::Bounds) {
+      const ocp::Bounds b = problem.controlBounds(problem.qddotControl(j));
+      const double s = std::max(std::abs(b.lower), std::abs(b.upper));
+      if (!(std::isfinite(s) && s > 0.0))
+        throw Error("gait problem: goal joint_acceleration with unit \"bounds\" needs finite, nonzero acceleration "
+                    "bounds, but coordinate " + text::inQuotes(name) + " has none");
+      unit_.push_back(s);
+    } else {
+      unit_.push_back(problem.accelerationUnit(j));
+    }
   }
   if (coordinate_.empty()) throw Error("gait problem: goal joint_acceleration excludes every coordinate");
 }

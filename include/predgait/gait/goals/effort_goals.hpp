@@ -75,6 +75,16 @@ public:
   /// Coordinates left out of the mean (PredSim leaves out the arms); each
   /// must be a coordinate of the model.
   std::vector<std::string> excluded;
+  /// When not empty, the mean runs over these coordinates only (PredSim
+  /// penalises its arms' accelerations in a term of their own); given with
+  /// `excluded`, the problem refuses it.
+  std::vector<std::string> included;
+  /// What each acceleration is divided by: g/h or g (dynamic similarity,
+  /// the default), or the largest magnitude of its own bounds (PredSim's
+  /// choice: its accelerations are scaled by their bounds and penalised
+  /// scaled).
+  enum class Unit { DynamicSimilarity, Bounds };
+  Unit unit = Unit::DynamicSimilarity;
 
 private:
   std::vector<int> coordinate_;  ///< the coordinates in the mean
