@@ -195,6 +195,12 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
                         {"solve_time_s", c.solveSeconds}});
     j["mesh_continuation"] = stages;
   }
+  if (!s.solve.restarts.empty()) {
+    nlohmann::json restarts = nlohmann::json::array();
+    for (const SolveSummary::Restart& r : s.solve.restarts)
+      restarts.push_back({{"after_iterations", r.afterIterations}, {"after", r.after}});
+    j["restarts"] = restarts;
+  }
   if (!s.solve.largestDualResiduals.empty()) {
     nlohmann::json worst = nlohmann::json::array();
     for (const auto& [name, value] : s.solve.largestDualResiduals) worst.push_back({{"variable", name}, {"residual", value}});

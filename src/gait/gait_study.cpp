@@ -24,6 +24,7 @@
 #include "predgait/model/model_locator.hpp"
 #include "predgait/model/model_parser.hpp"
 #include "predgait/solver/ipopt_solver.hpp"
+#include "predgait/solver/restart.hpp"
 #include "predgait/solver/solver_state.hpp"
 #include "strict_json.hpp"
 
@@ -171,6 +172,7 @@ public:
     static const std::map<std::string, Limit> table = {
         {"mesh.intervals", {2, 100000, false, "mesh intervals"}},
         {"threads", {0, ThreadPool::kMaxThreads, false, "threads (0: one per core)"}},
+        {"restarts", {0, 100, false, "restarts of a solve Ipopt gave up on"}},
         {"progress_interval", {0, std::numeric_limits<int>::max(), false, "iterations between progress lines"}},
         {"geometry.samples", {1, 1000000, false, "samples per MTU"}},
         {"geometry.length_tolerance", {0, HUGE_VAL, true, "a length RMSE threshold, m"}},
@@ -347,7 +349,8 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
                "path_constraints", "coordinate_bounds", "speed_bounds", "acceleration_bounds", "bounds",
-               "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "threads", "progress_interval",
+               "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "restarts", "threads",
+               "progress_interval",
                "ipopt", "geometry", "model_variant", "model_edits", "hip_height", "left_right_differences", "comment"});
   GaitStudy s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
@@ -472,6 +475,7 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
     if (!fs::is_regular_file(s.initialGuess, ec))
       r.fail("initial_guess", "cannot read the guess file " + s.initialGuess);
   }
+  s.restarts = r.integer(j, "restarts", "restarts", s.restarts);
   s.threads = r.integer(j, "threads", "threads", s.threads);
   if (s.threads < 0) r.fail("threads", "must be 0 (one per core) or more");
   s.progressInterval = r.integer(j, "progress_interval", "progress_interval", s.progressInterval);
@@ -670,8 +674,16 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
       << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
       << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
   const std::optional<solver::SolveResult> warm = multiplierWarmStart(study, nlp, log);
-  const solver::SolveResult result =
+  solver::SolveResult result =
       warm ? solverFor(study, log, true).solveWarm(nlp, *warm) : solverFor(study, log).solve(nlp);
+  std::vector<SolveSummary::Restart> restarts;
+  while (static_cast<int>(restarts.size()) < study.restarts && solver::worthRestarting(result, nlp)) {
+    restarts.push_back({result.iterations, result.statusText});
+    log << "predgait: " << result.statusText << " after " << result.iterations
+        << " iterations; restarting from the last iterate and its multipliers (restart " << restarts.size() << " of at most "
+        << study.restarts << ")\n";
+    result = solver::continuedFrom(result, solverFor(study, log, true).solveWarm(nlp, result));
+  }
   // Refused before the first iteration: there is no iterate worth writing.
   if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);
   if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
@@ -697,6 +709,7 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   summary.constraints = nlp.numConstraints();
   summary.jacobianNonzeros = nlp.numJacobianNonzeros();
   summary.continuation = stages;
+  summary.restarts = restarts;
   if (!result.converged && state) {
     for (const solver::DualResidual& d : solver::largestDualResiduals(nlp, *state, 10))
       summary.largestDualResiduals.push_back({nlp.variableName(d.variable), d.value});

@@ -41,6 +41,14 @@ struct SolveSummary {
     double solveSeconds = 0.0;
   };
   std::vector<Stage> continuation;
+  /// The restarts from the solve's own last iterate (GaitStudy::restarts):
+  /// after how many iterations in all, and why the solve before had ended.
+  /// iterations and solveSeconds include them.
+  struct Restart {
+    int afterIterations = 0;
+    std::string after;  ///< Ipopt's status name
+  };
+  std::vector<Restart> restarts;
   /// A solve that did not converge: the variables (by name) carrying the
   /// largest entries of the stationarity residual ∇f + Jᵀλ − z_L + z_U at
   /// its last iterate, largest first (solver::largestDualResiduals).

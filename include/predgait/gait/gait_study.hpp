@@ -56,6 +56,10 @@ struct GaitStudy {
   /// only). Without an initial guess, the cold start. Not with
   /// meshContinuation (the meshes differ).
   bool warmStartMultipliers = false;
+  /// A solve Ipopt gives up on (Restoration_Failed, Error_In_Step_Computation)
+  /// is restarted from its last iterate and multipliers up to this many
+  /// times (solver/restart.hpp); 0: never.
+  int restarts = 2;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
   /// The half cycle mirrors one side onto the other: each left-right
