@@ -15,6 +15,7 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/core/text_numbers.hpp"
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
@@ -173,6 +174,8 @@ public:
         {"mesh.intervals", {2, 100000, false, "mesh intervals"}},
         {"threads", {0, ThreadPool::kMaxThreads, false, "threads (0: one per core)"}},
         {"restarts", {0, 100, false, "restarts of a solve Ipopt gave up on"}},
+        {"restart_on_stall.iterations", {0, 1000000, false, "iterations of a stall (0: never)"}},
+        {"restart_on_stall.relative_change", {0, 1, false, "a relative objective change"}},
         {"progress_interval", {0, std::numeric_limits<int>::max(), false, "iterations between progress lines"}},
         {"geometry.samples", {1, 1000000, false, "samples per MTU"}},
         {"geometry.length_tolerance", {0, HUGE_VAL, true, "a length RMSE threshold, m"}},
@@ -349,7 +352,7 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
                "path_constraints", "coordinate_bounds", "speed_bounds", "acceleration_bounds", "bounds",
-               "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "restarts", "threads",
+               "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "restarts", "restart_on_stall", "threads",
                "progress_interval",
                "ipopt", "geometry", "model_variant", "model_edits", "hip_height", "left_right_differences", "comment"});
   GaitStudy s;
@@ -476,6 +479,13 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
       r.fail("initial_guess", "cannot read the guess file " + s.initialGuess);
   }
   s.restarts = r.integer(j, "restarts", "restarts", s.restarts);
+  {
+    const json& st = r.object(j, "restart_on_stall");
+    r.allowOnly(st, "restart_on_stall", {"iterations", "relative_change"});
+    s.stallIterations = r.integer(st, "iterations", "restart_on_stall.iterations", s.stallIterations);
+    s.stallRelativeChange =
+        r.number(st, "relative_change", "restart_on_stall.relative_change", s.stallRelativeChange);
+  }
   s.threads = r.integer(j, "threads", "threads", s.threads);
   if (s.threads < 0) r.fail("threads", "must be 0 (one per core) or more");
   s.progressInterval = r.integer(j, "progress_interval", "progress_interval", s.progressInterval);
@@ -674,15 +684,34 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
       << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
       << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
   const std::optional<solver::SolveResult> warm = multiplierWarmStart(study, nlp, log);
-  solver::SolveResult result =
-      warm ? solverFor(study, log, true).solveWarm(nlp, *warm) : solverFor(study, log).solve(nlp);
+  // One solve, watched for a stall where asked; `from`: its warm start.
+  bool stalled = false;
+  solver::StallDetector stall(std::max(study.stallIterations, 1), study.stallRelativeChange);
+  auto solveOnce = [&](const solver::SolveResult* from) {
+    solver::IpoptSolver ipopt = solverFor(study, log, from != nullptr);
+    stalled = false;
+    stall.reset();
+    if (study.stallIterations > 0)
+      ipopt.setIterationCallback([&](const solver::IterationInfo& info) { return !(stalled = stall.observe(info)); });
+    return from ? ipopt.solveWarm(nlp, *from) : ipopt.solve(nlp);
+  };
+  solver::SolveResult result = solveOnce(warm ? &*warm : nullptr);
   std::vector<SolveSummary::Restart> restarts;
-  while (static_cast<int>(restarts.size()) < study.restarts && solver::worthRestarting(result, nlp)) {
-    restarts.push_back({result.iterations, result.statusText});
-    log << "predgait: " << result.statusText << " after " << result.iterations
-        << " iterations; restarting from the last iterate and its multipliers (restart " << restarts.size() << " of at most "
-        << study.restarts << ")\n";
-    result = solver::continuedFrom(result, solverFor(study, log, true).solveWarm(nlp, result));
+  while (static_cast<int>(restarts.size()) < study.restarts && solver::worthRestarting(result, nlp, stalled)) {
+    const std::string why = stalled ? "stalled" : result.statusText;
+    restarts.push_back({result.iterations, why});
+    log << "predgait: " << (stalled ? "stalled (objective within " + text::shortNumber(study.stallRelativeChange) +
+                                          " relative over " + std::to_string(study.stallIterations) + " feasible iterations)"
+                                    : why)
+        << " after " << result.iterations << " iterations; restarting from the last iterate and its multipliers (restart "
+        << restarts.size() << " of at most " << study.restarts << ")\n";
+    result = solver::continuedFrom(result, solveOnce(&result));
+  }
+  // A stall with no restart left ends the solve; it was not the user's stop.
+  if (stalled) {
+    result.interrupted = false;
+    result.statusText = "Stalled";
+    log << "predgait: stalled, and no restart left\n";
   }
   // Refused before the first iteration: there is no iterate worth writing.
   if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);

@@ -1,14 +1,43 @@
 #include "predgait/solver/restart.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "predgait/core/error.hpp"
 
 namespace predgait::solver {
 
-bool worthRestarting(const SolveResult& r, const Nlp& nlp) {
-  if (r.converged || r.interrupted || !r.error.empty()) return false;
-  if (r.status != IpoptStatus::RestorationFailed && r.status != IpoptStatus::ErrorInStepComputation) return false;
+bool worthRestarting(const SolveResult& r, const Nlp& nlp, bool stalled) {
+  if (r.converged || !r.error.empty()) return false;
+  if (stalled) {
+    if (r.status != IpoptStatus::UserRequestedStop) return false;
+  } else if (r.interrupted ||
+             (r.status != IpoptStatus::RestorationFailed && r.status != IpoptStatus::ErrorInStepComputation)) {
+    return false;
+  }
   const Eigen::Index n = nlp.numVariables(), m = nlp.numConstraints();
   return r.x.size() == n && r.lambda.size() == m && r.zLower.size() == n && r.zUpper.size() == n;
+}
+
+StallDetector::StallDetector(int window, double relativeChange, double feasibility)
+    : window_(window), relativeChange_(relativeChange), feasibility_(feasibility) {
+  if (window_ < 1 || !(relativeChange_ >= 0.0) || !(feasibility_ > 0.0))
+    throw Error("stall detector: needs a window of at least one iteration, a relative change >= 0 and a "
+                "feasibility tolerance > 0");
+}
+
+void StallDetector::reset() { objectives_.clear(); }
+
+bool StallDetector::observe(const IterationInfo& info) {
+  if (!(info.primalInfeasibility <= feasibility_) || info.restoration) {
+    objectives_.clear();
+    return false;
+  }
+  objectives_.push_back(info.objective);
+  if (static_cast<int>(objectives_.size()) <= window_) return false;
+  objectives_.erase(objectives_.begin());  // keep window_ + 1 values: the change over window_ iterations
+  const double f = objectives_.back();
+  return std::abs(f - objectives_.front()) <= relativeChange_ * std::max(1.0, std::abs(f));
 }
 
 SolveResult continuedFrom(const SolveResult& earlier, SolveResult restart) {

@@ -189,7 +189,7 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
     "coordinate_bounds": {"pelvis_ty": [0.5, 1.2]},
     "speed_bounds": {"knee_angle_r": [-12, 10], "pelvis_tx": [0.1, 2.5]},
     "acceleration_bounds": {"pelvis_ty": [-16, 17]},
-    "half_cycle_duration": [0.2, 0.8], "restarts": 1, "ipopt": {"tol": 1e-3, "max_iter": 50, "mu_strategy": "monotone"},
+    "half_cycle_duration": [0.2, 0.8], "restarts": 1, "restart_on_stall": {"iterations": 150}, "ipopt": {"tol": 1e-3, "max_iter": 50, "mu_strategy": "monotone"},
     "path_constraints": [{"constraint": "foot_separation", "right": {"link": "foot_r"}, "left": {"link": "foot_l"}, "minimum": 0.04}]})";
   const gait::GaitStudy s = gait::readGaitStudyFile(f.string());
   EXPECT_EQ(s.problem.targetSpeed, 1.3);
@@ -219,6 +219,9 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
   EXPECT_EQ(s.problem.minDuration, 0.2);
   EXPECT_EQ(s.restarts, 1);
   EXPECT_EQ(gait::GaitStudy().restarts, 2);
+  EXPECT_EQ(s.stallIterations, 150);
+  EXPECT_EQ(s.stallRelativeChange, 1e-4);
+  EXPECT_EQ(gait::GaitStudy().stallIterations, 0);
   ASSERT_EQ(s.ipoptOptions.size(), 3u);
   const auto* midline = dynamic_cast<const gait::MidlineGoal*>(s.problem.objective[1].get());
   ASSERT_NE(midline, nullptr);
@@ -261,6 +264,10 @@ TEST(GaitStudyFile, BadContentIsAClearError) {
       "cannot be combined with mesh.continuation");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "muscle_model": "thelen"})", "hill");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "restarts": -1})", "\"restarts\"");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "restart_on_stall": {"iterations": -5}})",
+                       "restart_on_stall.iterations");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "restart_on_stall": {"window": 5}})",
+                       "restart_on_stall.window");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": "fast"})", "finite number");
 }
 

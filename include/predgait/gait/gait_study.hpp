@@ -60,6 +60,12 @@ struct GaitStudy {
   /// is restarted from its last iterate and multipliers up to this many
   /// times (solver/restart.hpp); 0: never.
   int restarts = 2;
+  /// "restart_on_stall": with stallIterations > 0, a solve whose iterates
+  /// stayed feasible while its objective moved by at most
+  /// stallRelativeChange (relative) over that many iterations is stopped
+  /// and restarted the same way (it counts against `restarts`).
+  int stallIterations = 0;
+  double stallRelativeChange = 1e-4;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
   /// The half cycle mirrors one side onto the other: each left-right
