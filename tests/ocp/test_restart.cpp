@@ -15,6 +15,14 @@ namespace tp = predgait::ocp::testing;
 
 namespace {
 
+// Ipopt without progress lines, to a tolerance.
+solver::IpoptSolver quietSolver(double tol) {
+  solver::IpoptSolver s;
+  s.setProgressInterval(0);
+  s.setOption("tol", tol);
+  return s;
+}
+
 solver::SolveResult endedAs(solver::IpoptStatus status, const Transcription& t) {
   solver::SolveResult r;
   r.status = status;
@@ -56,9 +64,7 @@ TEST(Restart, OnlyAGivenUpSolveWithItsMultipliersQualifies) {
 TEST(Restart, ARestartContinuesTheSolveAsOne) {
   tp::MirroredPeriodic p(0.5);
   Transcription t(p, tp::oneThreadMesh(10));
-  solver::IpoptSolver s;
-  s.setProgressInterval(0);
-  s.setOption("tol", 1e-8);
+  solver::IpoptSolver s = quietSolver(1e-8);
   const solver::SolveResult whole = s.solve(t);
   ASSERT_TRUE(whole.converged);
   s.setOption("max_iter", 3);
@@ -141,9 +147,7 @@ TEST(Restart, AStallStopQualifiesWhereAUserStopDoesNot) {
 TEST(Restart, AStalledSolveStopsAndARestartFinishesIt) {
   tp::MirroredPeriodic p(0.5);
   Transcription t(p, tp::oneThreadMesh(10));
-  solver::IpoptSolver s;
-  s.setProgressInterval(0);
-  s.setOption("tol", 1e-10);
+  solver::IpoptSolver s = quietSolver(1e-10);
   // Loose enough that it fires once the iterates are feasible and close.
   solver::StallDetector stall(2, 1e-2);
   bool stalled = false;
@@ -152,9 +156,7 @@ TEST(Restart, AStalledSolveStopsAndARestartFinishesIt) {
   ASSERT_TRUE(stalled);
   EXPECT_EQ(stopped.status, solver::IpoptStatus::UserRequestedStop);
   ASSERT_TRUE(solver::worthRestarting(stopped, t, stalled));
-  solver::IpoptSolver again;
-  again.setProgressInterval(0);
-  again.setOption("tol", 1e-8);
+  solver::IpoptSolver again = quietSolver(1e-8);
   const solver::SolveResult both = solver::continuedFrom(stopped, again.solveWarm(t, stopped));
   EXPECT_TRUE(both.converged) << both.statusText;
   EXPECT_NEAR(both.objective, tp::MirroredPeriodic::optimalCost(0.5), 1e-3);
