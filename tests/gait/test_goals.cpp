@@ -603,8 +603,12 @@ TEST(Goals, JointAccelerationLeavesOutTheExcludedCoordinates) {
   for (int j = 0; j < m.numCoordinates(); ++j) {
     const predgait::ocp::Bounds bj = bounded.controlBounds(bounded.qddotControl(j));
     const std::string& name = m.coordinates()[j].name;
-    if (name == "knee_angle_l") EXPECT_EQ(bj.lower, -40.0);
-    if (name == "pelvis_tx") EXPECT_EQ(bj.upper, 5.0);
+    if (name == "knee_angle_l") {
+      EXPECT_EQ(bj.lower, -40.0);
+    }
+    if (name == "pelvis_tx") {
+      EXPECT_EQ(bj.upper, 5.0);
+    }
     const double a = u[bounded.qddotControl(j)] / std::max(-bj.lower, bj.upper);
     sumScaled += a * a;
   }
