@@ -18,10 +18,14 @@ namespace {
 constexpr double kInf = ocp::kInfinity;
 
 double boundScale(const ocp::Bounds& b) {
-  double s = 0.0;
-  if (std::isfinite(b.lower)) s = std::max(s, std::abs(b.lower));
-  if (std::isfinite(b.upper)) s = std::max(s, std::abs(b.upper));
+  const double s = b.largestMagnitude();
   return s > 0.0 ? s : 1.0;
+}
+
+// A coordinate's bounds: the settings' override where given, else `b`.
+ocp::Bounds overridden(const std::map<std::string, ocp::Bounds>& overrides, const std::string& name, ocp::Bounds b) {
+  const auto it = overrides.find(name);
+  return it != overrides.end() ? it->second : b;
 }
 
 struct GaitWorkspace : ocp::Workspace {
@@ -210,8 +214,7 @@ void GaitProblem::declareVariables() {
   const double vmax = settings_.targetSpeed * settings_.maxDuration;
   for (int j = 0; j < n_; ++j) {
     const Coordinate& c = mdl.coordinate(j);
-    ocp::Bounds b(c.lower, c.upper);
-    if (auto it = settings_.coordinateBounds.find(c.name); it != settings_.coordinateBounds.end()) b = it->second;
+    ocp::Bounds b = overridden(settings_.coordinateBounds, c.name, ocp::Bounds(c.lower, c.upper));
     if (j == forward_) {
       // The forward translation starts at 0 and travels v T; bounds given
       // for it (OpenSim Moco's problems bound pelvis_tx) are kept.
@@ -230,8 +233,7 @@ void GaitProblem::declareVariables() {
                         ? ocp::Bounds(-settings_.maxRotationalSpeed, settings_.maxRotationalSpeed)
                         : ocp::Bounds(-settings_.maxTranslationalSpeed, settings_.maxTranslationalSpeed);
     if (j == forward_) b = ocp::Bounds(-settings_.targetSpeed, 3.0 * settings_.targetSpeed);
-    if (auto it = settings_.speedBounds.find(c.name); it != settings_.speedBounds.end()) b = it->second;
-    addState(c.name + "_speed", b);
+    addState(c.name + "_speed", overridden(settings_.speedBounds, c.name, b));
   }
   for (const auto& mu : dynamics_.muscles()) addState(mu.name + "_activation", ocp::Bounds(settings_.minActivation, 1.0));
   for (int i = 0; i < m_; ++i)
@@ -242,10 +244,8 @@ void GaitProblem::declareVariables() {
   for (int j = 0; j < n_; ++j) {
     const double a = mdl.coordinate(j).kind == AxisKind::Rotation ? settings_.maxRotationalAcceleration
                                                                   : settings_.maxTranslationalAcceleration;
-    ocp::Bounds b(-a, a);
-    if (auto it = settings_.accelerationBounds.find(mdl.coordinate(j).name); it != settings_.accelerationBounds.end())
-      b = it->second;
-    addControl(mdl.coordinate(j).name + "_acceleration", b);
+    const std::string& name = mdl.coordinate(j).name;
+    addControl(name + "_acceleration", overridden(settings_.accelerationBounds, name, ocp::Bounds(-a, a)));
   }
   for (const auto& mu : dynamics_.muscles())
     addControl(mu.name + "_activation_rate",

@@ -684,15 +684,17 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
       << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
       << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
   const std::optional<solver::SolveResult> warm = multiplierWarmStart(study, nlp, log);
-  // One solve, watched for a stall where asked; `from`: its warm start.
+  // One solve, watched for a stall where asked (a fresh detector each
+  // time); `from`: its warm start.
   bool stalled = false;
-  solver::StallDetector stall(std::max(study.stallIterations, 1), study.stallRelativeChange);
   auto solveOnce = [&](const solver::SolveResult* from) {
     solver::IpoptSolver ipopt = solverFor(study, log, from != nullptr);
     stalled = false;
-    stall.reset();
-    if (study.stallIterations > 0)
-      ipopt.setIterationCallback([&](const solver::IterationInfo& info) { return !(stalled = stall.observe(info)); });
+    std::optional<solver::StallDetector> stall;
+    if (study.stallIterations > 0) {
+      stall.emplace(study.stallIterations, study.stallRelativeChange);
+      ipopt.setIterationCallback([&](const solver::IterationInfo& info) { return !(stalled = stall->observe(info)); });
+    }
     return from ? ipopt.solveWarm(nlp, *from) : ipopt.solve(nlp);
   };
   solver::SolveResult result = solveOnce(warm ? &*warm : nullptr);
@@ -717,12 +719,8 @@ GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, 
   if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);
   if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
 
-  // Ipopt reports multipliers once it has iterated; a solve refused at its
-  // start has none.
-  const bool hasMultipliers = result.x.size() == nlp.numVariables() && result.lambda.size() == nlp.numConstraints() &&
-                              result.zLower.size() == nlp.numVariables() && result.zUpper.size() == nlp.numVariables();
-  const std::optional<solver::SolverState> state =
-      hasMultipliers ? std::optional<solver::SolverState>(solver::solverStateOf(nlp, result)) : std::nullopt;
+  std::optional<solver::SolverState> state;
+  if (solver::holdsMultipliersOf(result, nlp)) state = solver::solverStateOf(nlp, result);
   SolveSummary summary;
   summary.status = result.statusText;
   summary.converged = result.converged;

@@ -16,8 +16,7 @@ namespace {
 double scaleFromBounds(std::initializer_list<Bounds> bounds) {
   double s = 0.0;
   for (const Bounds& b : bounds) {
-    if (std::isfinite(b.lower)) s = std::max(s, std::abs(b.lower));
-    if (std::isfinite(b.upper)) s = std::max(s, std::abs(b.upper));
+    s = std::max(s, b.largestMagnitude());
   }
   return s > 0.0 ? s : 1.0;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "predgait/core/error.hpp"
+#include "predgait/solver/solver_state.hpp"
 
 namespace predgait::solver {
 
@@ -15,8 +16,7 @@ bool worthRestarting(const SolveResult& r, const Nlp& nlp, bool stalled) {
              (r.status != IpoptStatus::RestorationFailed && r.status != IpoptStatus::ErrorInStepComputation)) {
     return false;
   }
-  const Eigen::Index n = nlp.numVariables(), m = nlp.numConstraints();
-  return r.x.size() == n && r.lambda.size() == m && r.zLower.size() == n && r.zUpper.size() == n;
+  return holdsMultipliersOf(r, nlp);
 }
 
 StallDetector::StallDetector(int window, double relativeChange, double feasibility)

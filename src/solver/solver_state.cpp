@@ -52,11 +52,16 @@ std::uint64_t structureFingerprint(const Nlp& nlp) {
   return h;
 }
 
-SolverState solverStateOf(const Nlp& nlp, const SolveResult& result) {
+bool holdsMultipliersOf(const SolveResult& result, const Nlp& nlp) {
   const Eigen::Index n = nlp.numVariables(), m = nlp.numConstraints();
-  if (result.x.size() != n || result.lambda.size() != m || result.zLower.size() != n || result.zUpper.size() != n)
-    throw Error("solver state: the solve result carries no multipliers for this NLP (" + std::to_string(n) +
-                " variables, " + std::to_string(m) + " constraints)");
+  return result.x.size() == n && result.lambda.size() == m && result.zLower.size() == n && result.zUpper.size() == n;
+}
+
+SolverState solverStateOf(const Nlp& nlp, const SolveResult& result) {
+  if (!holdsMultipliersOf(result, nlp))
+    throw Error("solver state: the solve result carries no multipliers for this NLP (" +
+                std::to_string(nlp.numVariables()) + " variables, " + std::to_string(nlp.numConstraints()) +
+                " constraints)");
   SolverState s;
   s.fingerprint = structureFingerprint(nlp);
   s.x = result.x;

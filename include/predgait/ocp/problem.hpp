@@ -17,6 +17,8 @@
 // endpoint quantities in evaluateEndpoint. Evaluation is const: during a
 // solve the problem is shared by all threads; scratch memory belongs in a
 // Workspace, one per thread, made by createWorkspace.
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -37,6 +39,14 @@ struct Bounds {
   /// Both ends equal: the quantity is fixed at that value.
   static Bounds fixed(double value) { return {value, value}; }
   bool isFixed() const { return lower == upper; }
+  /// The larger magnitude of the finite ends (0 when neither is finite):
+  /// the scale the transcription gives a variable with these bounds.
+  double largestMagnitude() const {
+    double s = 0.0;
+    if (std::isfinite(lower)) s = std::max(s, std::abs(lower));
+    if (std::isfinite(upper)) s = std::max(s, std::abs(upper));
+    return s;
+  }
 };
 
 /// The declared sparsity of one Jacobian block. Entries are kept in the

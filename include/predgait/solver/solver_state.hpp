@@ -27,6 +27,11 @@ struct SolverState {
   Eigen::VectorXd x, lambda, zLower, zUpper;
 };
 
+/// Whether `result` holds a point and multipliers of `nlp`'s sizes (Ipopt
+/// reports multipliers once it has iterated; a solve refused at its start
+/// has none).
+bool holdsMultipliersOf(const SolveResult& result, const Nlp& nlp);
+
 /// The state `result` ended at, for `nlp`. Throws predgait::Error if the
 /// result carries no multipliers or does not match the NLP's sizes.
 SolverState solverStateOf(const Nlp& nlp, const SolveResult& result);

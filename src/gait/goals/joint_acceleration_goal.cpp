@@ -36,7 +36,7 @@ std::vector<GoalParameter> JointAccelerationGoal::parameters() const {
   std::vector<GoalParameter> p;
   if (!included.empty()) p.push_back({"coordinates", nameList(included)});
   if (!excluded.empty()) p.push_back({"exclude", nameList(excluded)});
-  if (unit == Unit::Bounds) p.push_back({"unit", goal_support::jsonString("bounds")});
+  if (unit == Unit::Bounds) p.push_back(goal_support::quoted("unit", "bounds"));
   return p;
 }
 
@@ -60,8 +60,8 @@ void JointAccelerationGoal::bind(const GaitProblem& problem) {
     columns_.push_back(problem.nodeU(problem.qddotControl(j)));
     if (unit == Unit::Bounds) {
       const ocp::Bounds b = problem.controlBounds(problem.qddotControl(j));
-      const double s = std::max(std::abs(b.lower), std::abs(b.upper));
-      if (!(std::isfinite(s) && s > 0.0))
+      const double s = b.largestMagnitude();
+      if (!(std::isfinite(b.lower) && std::isfinite(b.upper) && s > 0.0))
         throw Error("gait problem: goal joint_acceleration with unit \"bounds\" needs finite, nonzero acceleration "
                     "bounds, but coordinate " + text::inQuotes(name) + " has none");
       unit_.push_back(s);
