@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(predgait VERSION 0.1.0 LANGUAGES CXX)
+project(predgait VERSION 0.2.0 LANGUAGES CXX)
 
 # predgait: predictive, muscle-driven 3D gait simulation by direct collocation.
 set(CMAKE_CXX_STANDARD 17)
@@ -98,7 +98,7 @@ function(predgait_concept name)
   set(PREDGAIT_CONCEPTS ${PREDGAIT_CONCEPTS} predgait_${name} PARENT_SCOPE)
 endfunction()
 
-predgait_concept(core PUBLIC Threads::Threads PRIVATE tinyxml2::tinyxml2)
+predgait_concept(core PUBLIC Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PRIVATE tinyxml2::tinyxml2)
 predgait_concept(numdiff DEPENDS core)
 predgait_concept(multibody DEPENDS core)
 predgait_concept(analysis DEPENDS core)
@@ -116,8 +116,15 @@ predgait_concept(io DEPENDS core model)
 predgait_concept(simulation DEPENDS core multibody contact model io)
 predgait_concept(view DEPENDS core multibody model geometry io PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 include(cmake/viewerAssets.cmake)  # view.html's three.js bundle, built with npm into the build tree
-predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry solver ocp io view analysis
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# The gait formulation: no file formats, no viewer, no studies.
+predgait_concept(gait DEPENDS core multibody muscle actuator contact model geometry ocp analysis)
+# The problem-file layer: problem files, model variants and edits, the
+# results folder and its outputs; the only layer above gait that needs io
+# and view. It opens model files, choosing the reader (URDF or OpenSim).
+predgait_concept(run DEPENDS core multibody muscle model opensim geometry solver ocp io view gait)
+# Studies: many runs of one problem (kinds, the local and Slurm runners)
+# and the comparison reports of their results.
+predgait_concept(study DEPENDS core analysis io gait run)
 
 add_library(predgait INTERFACE)
 add_library(predgait::predgait ALIAS predgait)
@@ -130,7 +137,7 @@ if(TARGET predgait_ocp)
   list(APPEND support_sources ${PROJECT_SOURCE_DIR}/support/predgait_support/synthetic_gait_problem.cpp)
 endif()
 if(TARGET predgait_gait)
-  list(APPEND support_sources ${PROJECT_SOURCE_DIR}/support/predgait_support/study_command.cpp)
+  list(APPEND support_sources ${PROJECT_SOURCE_DIR}/support/predgait_support/example_command.cpp)
 endif()
 add_library(predgait_support STATIC ${support_sources})
 target_include_directories(predgait_support PUBLIC ${PROJECT_SOURCE_DIR}/support)

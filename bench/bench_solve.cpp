@@ -35,7 +35,8 @@
 #include <vector>
 
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/ocp/trajectory.hpp"
 #include "predgait/opensim/osim_importer.hpp"
@@ -45,15 +46,15 @@
 
 namespace {
 
-using predgait::gait::GaitStudy;
-using predgait::gait::GaitStudySetup;
+using predgait::run::GaitRun;
+using predgait::run::GaitRunSetup;
 using predgait::solver::IpoptSolver;
 using predgait::solver::SolveResult;
 
 struct Problem {
   std::string name;
   int defaultIntervals;
-  std::function<bool(GaitStudy&)> make;  // false: not available here (skipped)
+  std::function<bool(GaitRun&)> make;  // false: not available here (skipped)
 };
 
 // A candidate: Ipopt options on top of the defaults, whether the heap is
@@ -76,12 +77,12 @@ struct Config {
 
 std::vector<Problem> problems() {
   std::vector<Problem> p;
-  p.push_back({"tinamou-hill", 10, [](GaitStudy& s) {
+  p.push_back({"tinamou-hill", 10, [](GaitRun& s) {
                  s.modelFile = "tinamou/tinamou.urdf";
                  s.problem.targetSpeed = 2.62;
                  return true;
                }});
-  p.push_back({"tinamou-simple", 10, [](GaitStudy& s) {
+  p.push_back({"tinamou-simple", 10, [](GaitRun& s) {
                  s.modelFile = "tinamou/tinamou.urdf";
                  s.problem.targetSpeed = 2.62;
                  s.problem.muscles.model = predgait::gait::MuscleModel::Simple;
@@ -89,17 +90,17 @@ std::vector<Problem> problems() {
                  s.problem.muscles.simplePassiveStiffness = 2.0;
                  return true;
                }});
-  p.push_back({"planar-walker", 25, [](GaitStudy& s) {
+  p.push_back({"planar-walker", 25, [](GaitRun& s) {
                  s.modelFile = "planar_walker/planar_walker.urdf";
                  s.problem.targetSpeed = 1.2;
                  return true;
                }});
   // The shipped Coelophysis run problem (models/coelophysis/coelophysis_run.json, 5.7 m/s).
-  p.push_back({"coelophysis", 10, [](GaitStudy& s) {
-                 s = predgait::gait::readGaitStudyFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
+  p.push_back({"coelophysis", 10, [](GaitRun& s) {
+                 s = predgait::run::readProblemFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
                  return true;
                }});
-  p.push_back({"opensim-2d", 25, [](GaitStudy& s) {
+  p.push_back({"opensim-2d", 25, [](GaitRun& s) {
                  const std::string ref = predgait::referenceDataDir();
                  const std::string file = ref + "/opensim-2d-gait/2D_gait.osim";
                  if (ref.empty() || !std::ifstream(file)) return false;
@@ -255,7 +256,7 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   row.problem = problem.name;
   row.config = config.name;
   row.intervals = intervals;
-  GaitStudy study;
+  GaitRun study;
   problem.make(study);
   study.threads = threads;
   study.progressInterval = 0;
@@ -270,7 +271,7 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   if (config.speedStep > 0.0) {
     auto it = ladderBases.find({problem.name, intervals});
     if (it == ladderBases.end()) {
-      GaitStudySetup at(study);
+      GaitRunSetup at(study);
       const SolveResult r = solverFor(Config{}).solve(at.transcription());
       if (!r.converged) throw predgait::Error(problem.name + ": the ladder step's starting solve did not converge");
       it = ladderBases.emplace(std::make_pair(problem.name, intervals), std::make_pair(r, at.transcription().unpack(r.x))).first;
@@ -278,7 +279,7 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
     base = &it->second;
     study.problem.targetSpeed += config.speedStep;
   }
-  GaitStudySetup fine(study);
+  GaitRunSetup fine(study);
   SolveResult warm;
   if (base) {
     fine.transcription().setInitialGuess(base->second);
@@ -293,9 +294,9 @@ Row run(const Problem& problem, int intervals, int threads, const Config& config
   getrusage(RUSAGE_SELF, &u0);
   const auto t0 = std::chrono::steady_clock::now();
   if (config.coarseIntervals) {
-    GaitStudy c = study;
+    GaitRun c = study;
     c.meshIntervals = config.coarseIntervals(intervals);
-    GaitStudySetup setup(c);
+    GaitRunSetup setup(c);
     const SolveResult r = solverFor(config).solve(setup.transcription());
     row.coarseIterations = r.iterations;
     fine.transcription().setInitialGuess(setup.transcription().unpack(r.x));
@@ -350,11 +351,11 @@ void printRow(const Row& r, const Row* base) {
 // --kkt: no solve; the KKT system's size and what factorising it costs
 // under a fill-reducing and a banded ordering (kkt_structure.hpp).
 void reportKkt(const Problem& problem, int intervals) {
-  GaitStudy study;
+  GaitRun study;
   problem.make(study);
   study.meshIntervals = intervals;
   study.progressInterval = 0;
-  GaitStudySetup setup(study);
+  GaitRunSetup setup(study);
   const bench::KktStructure k = bench::analyseKkt(setup.transcription());
   std::printf("%-16s %4d KKT dimension %d, %lld lower nonzeros; banded order's border: %d columns, %d rows\n",
               problem.name.c_str(), intervals, k.dimension, k.lowerNonzeros, k.borderColumns, k.borderRows);
@@ -437,7 +438,7 @@ int main(int argc, char** argv) {
     }
     int intervals = colon == std::string::npos ? it->defaultIntervals : std::stoi(spec.substr(colon + 1));
     if (intervalsOverride > 0) intervals = intervalsOverride;
-    GaitStudy probe;
+    GaitRun probe;
     if (!it->make(probe)) {
       std::printf("%-16s %4d skipped: reference data not found (PREDGAIT_REFERENCE_DATA)\n", name.c_str(), intervals);
       continue;

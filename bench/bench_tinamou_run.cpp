@@ -11,10 +11,10 @@
 #include <sstream>
 #include <string>
 
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 
 int main(int argc, char** argv) {
-  predgait::gait::GaitStudy study;
+  predgait::run::GaitRun study;
   study.modelFile = "tinamou/tinamou.urdf";
   study.problem.targetSpeed = 2.62;
   study.meshIntervals = 50;
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   }
   std::ostringstream log;
   study.progressInterval = 0;
-  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, out, log);
+  const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, out, log);
   struct rusage usage {};
   getrusage(RUSAGE_SELF, &usage);
   const double iters = std::max(1, s.solve.iterations);

@@ -8,10 +8,10 @@
 // metric, which stops the ladder too). Each speed's outputs go to
 // OUT/runs/speed_<v>/, the steps and the answer to OUT/results.csv and
 // results.json.
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 
 int main(int argc, char** argv) {
-  predgait::gait::SpeedLadderCommand c;
+  predgait::examples::SpeedLadderCommand c;
   c.program = "coelophysis_max_speed";
   c.defaultOut = "results/coelophysis_max_speed";
   c.reference = "6.65 m/s";
@@ -20,5 +20,5 @@ int main(int argc, char** argv) {
   c.start = 5.7;
   c.stopIfJson = R"({"mtp_motor_share_midstance": {">": 0.5}, "duty_factor": {">=": 1}})";
   c.stopDescription = "stops striding or its MTP reserve motor supplies over half the external MTP moment at mid-stance";
-  return predgait::gait::runSpeedLadderCommand(c, argc, argv);
+  return predgait::examples::runSpeedLadderCommand(c, argc, argv);
 }

@@ -5,10 +5,10 @@
 // on 50 mesh intervals of the half cycle; --variant applies one of the
 // study's sensitivity variants (models/coelophysis/variants/).
 
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 
 int main(int argc, char** argv) {
-  predgait::gait::StudyCommand c;
+  predgait::examples::ExampleCommand c;
   c.program = "coelophysis_run";
   c.description =
       "Predictive running of the Coelophysis model at 5.7 m/s from a cold start (no motion data):\n"
@@ -17,5 +17,5 @@ int main(int argc, char** argv) {
   c.defaultOut = "results/coelophysis_run";
   c.variantFolder = "coelophysis/variants";
   c.problemFile = "coelophysis/coelophysis_run.json";
-  return predgait::gait::runStudyCommand(c, argc, argv);
+  return predgait::examples::runExampleCommand(c, argc, argv);
 }

@@ -7,7 +7,7 @@
 // in $PREDGAIT_REFERENCE_DATA/opensim-2d-gait/ (default ../shared/reference).
 #include <iostream>
 
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 #include "predgait_support/reference_data.hpp"
 #include "predgait/model/model_locator.hpp"
 
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                  "folder holding opensim-2d-gait/2D_gait.osim (DESIGN.md: ../shared/reference)\n";
     return 1;
   }
-  predgait::gait::StudyCommand c;
+  predgait::examples::ExampleCommand c;
   c.program = "opensim_2d_walk";
   c.description =
       "Predictive walking of OpenSim Moco's 2D gait model (read from its .osim file) at 1.2 m/s\n"
@@ -27,5 +27,5 @@ int main(int argc, char** argv) {
   c.study.modelFile = reference + "/opensim-2d-gait/2D_gait.osim";
   c.study.problem.targetSpeed = 1.2;
   c.study.meshIntervals = 50;
-  return predgait::gait::runStudyCommand(c, argc, argv);
+  return predgait::examples::runExampleCommand(c, argc, argv);
 }

@@ -9,9 +9,9 @@
 #include <iostream>
 #include <string>
 
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/results_folder.hpp"
+#include "predgait/run/results_folder.hpp"
 #include "predgait/io/time_series.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_locator.hpp"
@@ -28,7 +28,7 @@ const char* kHelp =
 // A number or a usage error (exit 2 with the help, never an uncaught exception).
 double number(const std::string& option, const std::string& text) {
   try {
-    return predgait::gait::parseNumber(option, text);
+    return predgait::examples::parseNumber(option, text);
   } catch (const predgait::Error& e) {
     std::cerr << "planar_walker_drop: " << e.what() << "\n" << kHelp;
     std::exit(2);
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   try {
     // The output folder is checked and locked before the simulation and
     // written as a whole (docs/results-folder.md).
-    predgait::gait::ResultsFolder folder(out);
+    predgait::run::ResultsFolder folder(out);
     const predgait::Model model = predgait::Model::fromFile(predgait::findModelFile(modelFile));
     Eigen::VectorXd q = model.defaultCoordinates();
     const int ty = model.findCoordinate("pelvis_ty");

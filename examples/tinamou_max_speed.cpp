@@ -6,14 +6,14 @@
 // maximum (the seed study found 3.4 m/s). Each speed's outputs go to
 // OUT/runs/speed_<v>/; OUT/results.csv and results.json list every step and
 // the answer, OUT/plot.svg plots them. Rerunning the same command resumes.
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 
 int main(int argc, char** argv) {
-  predgait::gait::SpeedLadderCommand c;
+  predgait::examples::SpeedLadderCommand c;
   c.program = "tinamou_max_speed";
   c.defaultOut = "results/tinamou_max_speed";
   c.reference = "3.4 m/s";
   c.problemJson = R"({"model": "tinamou/tinamou.urdf"})";
   c.start = 2.62;  // tinamou_run's speed
-  return predgait::gait::runSpeedLadderCommand(c, argc, argv);
+  return predgait::examples::runSpeedLadderCommand(c, argc, argv);
 }

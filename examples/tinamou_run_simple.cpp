@@ -1,10 +1,10 @@
 // tinamou_run_simple: tinamou_run with the seed study's simple MTU model,
 // F = F_max (a + P), P = (0.5 + 0.5 tanh(50 (l* - 1))) (l* - 1) k_MTU, with
 // k_MTU = 2 and F_max = 2.15 body weights for every MTU.
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 
 int main(int argc, char** argv) {
-  predgait::gait::StudyCommand c;
+  predgait::examples::ExampleCommand c;
   c.program = "tinamou_run_simple";
   c.description =
       "Predictive running of the tinamou at 2.62 m/s with the simple tanh-passive MTU model\n"
@@ -16,5 +16,5 @@ int main(int argc, char** argv) {
   c.study.problem.muscles.simpleMaxForceBodyWeights = 2.15;
   c.study.problem.muscles.simplePassiveStiffness = 2.0;
   c.study.meshIntervals = 50;
-  return predgait::gait::runStudyCommand(c, argc, argv);
+  return predgait::examples::runExampleCommand(c, argc, argv);
 }

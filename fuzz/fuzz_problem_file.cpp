@@ -4,12 +4,12 @@
 
 #include "fuzz_input.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = predgait::fuzz::writeInput(data, size, ".json");
   try {
-    predgait::gait::readGaitStudyFile(path);
+    predgait::run::readProblemFile(path);
   } catch (const predgait::Error&) {
   }
   return 0;

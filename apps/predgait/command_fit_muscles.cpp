@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "predgait/run/model_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 
@@ -34,7 +35,7 @@ int runFitMuscles(const Args& given) {
     std::cerr << usage;
     return 2;
   }
-  const Model model = Model::fromFile(args[0]);
+  const Model model(run::readModelFile(args[0]));
   const geometry::MuscleGeometrySet set = geometry::loadOrFitMuscleGeometry(model, settings, refit);
 
   if (json) {

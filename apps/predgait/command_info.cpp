@@ -12,8 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "predgait/run/model_file.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/model_variant.hpp"
+#include "predgait/run/model_variant.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_edits.hpp"
 #include "predgait/model/model_parser.hpp"
@@ -193,9 +194,9 @@ int runInfo(const Args& given) {
   }
   // An OpenSim model may need components left out to load at all.
   const bool defaults = options.ignore.empty() && !options.strict;
-  ModelSpec spec = defaults ? readModelFile(args[0]) : importOsimFile(args[0], options);
+  ModelSpec spec = defaults ? run::readModelFile(args[0]) : importOsimFile(args[0], options);
   ModelEditResult edited;
-  if (editsFile) edited = applyModelEdits(spec, gait::readModelVariantFile(*editsFile).edits);
+  if (editsFile) edited = applyModelEdits(spec, run::readModelVariantFile(*editsFile).edits);
   const Model model(std::move(spec));
   if (json) {
     nlohmann::json out = toJson(model);

@@ -9,7 +9,8 @@
 #include <random>
 
 #include "commands.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
 #include "predgait/numdiff/central_difference.hpp"
 #include "predgait/solver/derivative_checker.hpp"
@@ -41,20 +42,20 @@ int runSolve(const Args& given) {
     return 0;
   }
   const bool printProblem = takeFlag(args, "--print-problem");
-  gait::ResultsFolderOptions results;
+  run::ResultsFolderOptions results;
   results.overwrite = takeFlag(args, "--overwrite");
   const auto out = takeOption(args, "--out");
   if (args.size() != 1 || (!out && !printProblem)) {
     std::cerr << kSolveUsage;
     return 2;
   }
-  const gait::GaitStudy study = gait::readGaitStudyFile(args[0]);
+  const run::GaitRun study = run::readProblemFile(args[0]);
   if (printProblem) {
     // The composition the solve would use, defaults filled in, in problem-file form.
     std::cout << gait::compositionJson(study.problem.objective, study.problem.pathConstraints);
     return 0;
   }
-  const gait::GaitSolution s = gait::runGaitStudy(study, *out, std::cerr, results);
+  const gait::GaitSolution s = run::solveGaitRun(study, *out, std::cerr, results);
   std::cout << (s.solve.converged ? "converged" : s.solve.interrupted ? "interrupted" : "did not converge") << " ("
             << s.solve.status << "): " << s.solve.iterations << " iterations, " << s.solve.solveSeconds
             << " s; results in " << s.resultsFolder << "\n";
@@ -77,14 +78,14 @@ int runCheckDerivatives(const Args& given) {
     std::cerr << kCheckUsage;
     return 2;
   }
-  const gait::GaitStudy study = gait::readGaitStudyFile(args[0]);
-  const solver::DerivativeCheckReport report = gait::checkGaitStudyDerivatives(study, std::cerr);
+  const run::GaitRun study = run::readProblemFile(args[0]);
+  const solver::DerivativeCheckReport report = run::checkGaitRunDerivatives(study, std::cerr);
   std::cout << report.describe() << "\n";
   bool ok = report.passed(tolerance);
   std::cout << (ok ? "PASSED" : "FAILED") << ": max relative error " << report.maxError() << " (tolerance "
             << tolerance << "), " << report.undeclaredCount << " undeclared nonzeros\n";
   if (hessian) {
-    gait::GaitStudySetup setup(study, &std::cerr);
+    run::GaitRunSetup setup(study, &std::cerr);
     ocp::Transcription& nlp = setup.transcription();
     Eigen::VectorXd z(nlp.numVariables());
     nlp.initialGuess(z.data());

@@ -10,8 +10,8 @@
 
 #include "commands.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/study_runner.hpp"
-#include "predgait/gait/study_slurm.hpp"
+#include "predgait/study/study_runner.hpp"
+#include "predgait/study/study_slurm.hpp"
 
 namespace predgait::cli {
 
@@ -48,33 +48,33 @@ int runStudyCommand(const Args& given) {
       std::cerr << kStudyUsage;
       return 2;
     }
-    return gait::reportStudyStatus(*dir, std::cout);
+    return study::reportStudyStatus(*dir, std::cout);
   }
   if (const auto dir = takeOption(args, "--collect")) {
     if (!args.empty()) {
       std::cerr << kStudyUsage;
       return 2;
     }
-    return gait::collectStudy(*dir, std::cout);
+    return study::collectStudy(*dir, std::cout);
   }
   if (const auto chain = takeOption(args, "--chain")) {
     if (args.size() != 1) {
       std::cerr << kStudyUsage;
       return 2;
     }
-    gait::StudyRunnerOptions options;
+    study::StudyRunnerOptions options;
     options.binary = selfBinary();
     if (chain->empty() || chain->size() > 9 || chain->find_first_not_of("0123456789") != std::string::npos)
       throw predgait::Error("--chain: '" + *chain + "' is not a chain number (0, 1, ...)");
     options.onlyChain = std::stoi(*chain);
-    return gait::runStudy(gait::readStudyFolder(args[0]), args[0], options, std::cout);
+    return study::runStudy(study::readStudyFolder(args[0]), args[0], options, std::cout);
   }
   const bool slurm = takeFlag(args, "--slurm");
-  gait::SlurmOptions slurmOptions;
+  study::SlurmOptions slurmOptions;
   slurmOptions.dryRun = takeFlag(args, "--dry-run");
   if (const auto p = takeOption(args, "--partition")) slurmOptions.partition = *p;
   if (const auto t = takeOption(args, "--time")) slurmOptions.time = *t;
-  gait::StudyRunnerOptions options;
+  study::StudyRunnerOptions options;
   const unsigned cores = std::thread::hardware_concurrency();
   options.jobs = cores > 0 ? static_cast<int>(cores) : 1;
   if (const auto j = takeOption(args, "--jobs")) options.jobs = parsePositiveInt(*j, "--jobs");
@@ -85,11 +85,11 @@ int runStudyCommand(const Args& given) {
     return 2;
   }
   // Every check of the study file and of its runs' problems, before anything runs.
-  const gait::Study study = gait::readStudyFile(args[0]);
-  if (slurm) return gait::submitStudy(study, *out, selfBinary(), slurmOptions, std::cout);
+  const study::Study study = study::readStudyFile(args[0]);
+  if (slurm) return study::submitStudy(study, *out, selfBinary(), slurmOptions, std::cout);
   options.binary = selfBinary();
   options.terminal = ::isatty(2) != 0;
-  return gait::runStudy(study, *out, options, std::cerr);
+  return study::runStudy(study, *out, options, std::cerr);
 }
 
 }  // namespace predgait::cli

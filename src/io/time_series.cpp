@@ -12,12 +12,6 @@
 
 namespace predgait {
 
-int TimeSeriesTable::column(const std::string& label) const {
-  for (size_t i = 0; i < columns.size(); ++i)
-    if (columns[i] == label) return static_cast<int>(i);
-  return -1;
-}
-
 namespace {
 void checkShape(const TimeSeriesTable& t, const std::string& path) {
   if (t.values.rows() != t.time.size() || t.values.cols() != static_cast<Eigen::Index>(t.columns.size()))

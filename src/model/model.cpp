@@ -1,5 +1,8 @@
 #include "predgait/model/model.hpp"
 
+#include <cctype>
+#include <filesystem>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -46,7 +49,15 @@ std::string mirroredName(const std::string& name) {
   return name;
 }
 
-Model Model::fromFile(const std::string& path) { return Model(readModelFile(path)); }
+Model Model::fromFile(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".osim")
+    throw InputError({path, 0}, "model file",
+                     "Model::fromFile reads predgait model files (URDF); an OpenSim model is read by "
+                     "run::readModelFile (predgait/run/model_file.hpp) or importOsimFile");
+  return Model(parseModelFile(path));
+}
 
 Model::Model(ModelSpec spec) : spec_(std::make_shared<const ModelSpec>(std::move(spec))) {
   buildTree();

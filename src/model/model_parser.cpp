@@ -1202,42 +1202,4 @@ ModelSpec parseModelFile(const std::string& path) {
   return parseModelString(readInputFile(path, "model file"), path);
 }
 
-namespace {
-std::string lowercase(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::map<std::string, ModelFileReader>& modelFileReaders() {
-  static std::map<std::string, ModelFileReader> readers;
-  return readers;
-}
-
-std::mutex& modelFileReadersMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-}  // namespace
-
-bool registerModelFileReader(const std::string& extension, ModelFileReader reader) {
-  std::lock_guard<std::mutex> lock(modelFileReadersMutex());
-  modelFileReaders()[lowercase(extension)] = reader;
-  return true;
-}
-
-ModelSpec readModelFile(const std::string& path) {
-  const std::string extension = lowercase(std::filesystem::path(path).extension().string());
-  ModelFileReader reader = nullptr;
-  {
-    std::lock_guard<std::mutex> lock(modelFileReadersMutex());
-    const auto found = modelFileReaders().find(extension);
-    if (found != modelFileReaders().end()) reader = found->second;
-  }
-  if (reader) return reader(path);
-  if (extension == ".osim")
-    throw InputError(SourceLocation{path, 0}, "",
-                     "this predgait was built without its OpenSim importer (src/opensim), so it cannot read .osim files");
-  return parseModelFile(path);
-}
-
 }  // namespace predgait

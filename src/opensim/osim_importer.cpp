@@ -1624,11 +1624,6 @@ private:
   const XMLElement* groundPlaneAt_ = nullptr;
 };
 
-ModelSpec importOsimFileDefault(const std::string& path) { return importOsimFile(path); }
-
-// Model::fromFile reads .osim files through the importer.
-const bool kRegistered = registerModelFileReader(".osim", &importOsimFileDefault);
-
 }  // namespace
 
 double tendonStiffnessForStrain(double strain) {
@@ -1649,7 +1644,6 @@ double tendonStiffnessForStrain(double strain) {
 
 ModelSpec importOsimString(const std::string& xml, const std::string& fileNameForMessages,
                            const OsimImportOptions& options) {
-  (void)kRegistered;
   return Importer(fileNameForMessages, options).run(xml);
 }
 

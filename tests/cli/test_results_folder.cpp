@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "predgait/core/error.hpp"
-#include "predgait/gait/results_folder.hpp"
+#include "predgait/run/results_folder.hpp"
 #include "run_cli.hpp"
 
 namespace fs = std::filesystem;
@@ -186,21 +186,21 @@ TEST_F(ResultsFolderTest, ASecondConcurrentRunRefuses) {
 TEST_F(ResultsFolderTest, LockIsExclusiveAndDiesWithItsProcess) {
   const std::string out = (root_ / "result").string();
   {
-    predgait::gait::ResultsFolder a(out);
-    EXPECT_THROW(predgait::gait::ResultsFolder b(out), predgait::Error);
+    predgait::run::ResultsFolder a(out);
+    EXPECT_THROW(predgait::run::ResultsFolder b(out), predgait::Error);
   }
   // A child takes the lock, creates its staging folder and dies unclean.
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    new predgait::gait::ResultsFolder(out);  // never destroyed: as if killed
+    new predgait::run::ResultsFolder(out);  // never destroyed: as if killed
     ::_exit(0);
   }
   int st = 0;
   ::waitpid(child, &st, 0);
   ASSERT_EQ(staging().size(), 1u);
   ASSERT_TRUE(fs::exists(root_ / "result.lock"));
-  predgait::gait::ResultsFolder c(out);  // not blocked
+  predgait::run::ResultsFolder c(out);  // not blocked
   ASSERT_EQ(staging().size(), 1u) << "the dead run's staging folder is removed";
   EXPECT_EQ(staging()[0], fs::path(c.staging()));
   std::ofstream(fs::path(c.staging()) / "summary.json") << "{\"converged\": true}\n";
@@ -251,11 +251,11 @@ TEST_F(ResultsFolderTest, UnusableUnconvergedFolderIsRefusedBeforeTheSolve) {
   std::ofstream(out / "summary.json") << "{\"converged\": true}\n";
   fs::create_directories(root_ / "result.unconverged");
   std::ofstream(root_ / "result.unconverged" / "thesis.tex") << "mine\n";
-  EXPECT_THROW(predgait::gait::ResultsFolder(out.string()), predgait::Error);
+  EXPECT_THROW(predgait::run::ResultsFolder(out.string()), predgait::Error);
   // With --overwrite nothing goes there, so it does not matter.
-  predgait::gait::ResultsFolderOptions overwrite;
+  predgait::run::ResultsFolderOptions overwrite;
   overwrite.overwrite = true;
-  EXPECT_NO_THROW(predgait::gait::ResultsFolder(out.string(), overwrite));
+  EXPECT_NO_THROW(predgait::run::ResultsFolder(out.string(), overwrite));
   EXPECT_TRUE(staging().empty()) << "an uncommitted folder removes its staging folder";
   EXPECT_EQ(slurp(root_ / "result.unconverged" / "thesis.tex"), "mine\n");
 }

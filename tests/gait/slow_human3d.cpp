@@ -11,7 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model.hpp"
@@ -53,9 +54,9 @@ TEST(Human3d, TheModelLoadsWithWarningsOnly) {
 
 TEST(Human3d, MtuGeometryMeetsThreeMillimetresInsideTheProblemsBounds) {
   REQUIRE_MODEL();
-  const gait::GaitStudy study = gait::readGaitStudyFile(kProblem);
+  const run::GaitRun study = run::readProblemFile(kProblem);
   const predgait::Model model(predgait::importOsimFile(path));
-  const predgait::geometry::MuscleGeometrySettings settings = gait::geometryFitSettings(model, study);
+  const predgait::geometry::MuscleGeometrySettings settings = run::geometryFitSettings(model, study);
   const predgait::geometry::MuscleGeometrySet set = predgait::geometry::fitMuscleGeometry(model, settings);
   for (const predgait::geometry::MuscleGeometry& g : set.muscles) {
     EXPECT_TRUE(g.fit.converged) << g.name << ": " << g.fit.message;
@@ -66,10 +67,10 @@ TEST(Human3d, MtuGeometryMeetsThreeMillimetresInsideTheProblemsBounds) {
 TEST(Human3d, DerivativesOfThePredSimProblemOnThreeIntervals) {
   REQUIRE_MODEL();
   ASSERT_FALSE(predgait::importOsimFile(path).muscles.empty());  // links the .osim reader the study uses
-  gait::GaitStudy study = gait::readGaitStudyFile(kProblem);
+  run::GaitRun study = run::readProblemFile(kProblem);
   study.meshIntervals = 3;
   std::ostringstream log;
-  const predgait::solver::DerivativeCheckReport report = gait::checkGaitStudyDerivatives(study, log);
+  const predgait::solver::DerivativeCheckReport report = run::checkGaitRunDerivatives(study, log);
   EXPECT_TRUE(report.passed(1e-6)) << report.describe();
 }
 

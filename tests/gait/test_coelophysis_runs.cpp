@@ -15,19 +15,20 @@
 #include <vector>
 
 #include "predgait/gait/gait_metrics.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/model/model_locator.hpp"
 
 namespace fs = std::filesystem;
 
 TEST(Coelophysis, RunsFromAColdStartOnACoarseMesh) {
-  predgait::gait::GaitStudy study =
-      predgait::gait::readGaitStudyFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
+  predgait::run::GaitRun study =
+      predgait::run::readProblemFile(predgait::findModelFile("coelophysis/coelophysis_run.json"));
   study.meshIntervals = 10;
   study.progressInterval = 0;
   const fs::path out = fs::temp_directory_path() / ("predgait_coelophysis_run_" + std::to_string(::getpid()));
   std::ostringstream log;
-  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, out.string(), log);
+  const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, out.string(), log);
   fs::remove_all(out);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
   EXPECT_NEAR(s.metrics.speed, 5.7, 1e-6);

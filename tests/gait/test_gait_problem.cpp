@@ -12,7 +12,8 @@
 #include "predgait/core/error.hpp"
 #include "predgait/gait/gait_metrics.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/gait/goals/body_point_goals.hpp"
 #include "predgait/gait/goals/effort_goals.hpp"
 #include "predgait/model/model_locator.hpp"
@@ -191,7 +192,7 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
     "acceleration_bounds": {"pelvis_ty": [-16, 17]},
     "half_cycle_duration": [0.2, 0.8], "restarts": 1, "restart_on_stall": {"iterations": 150}, "ipopt": {"tol": 1e-3, "max_iter": 50, "mu_strategy": "monotone"},
     "path_constraints": [{"constraint": "foot_separation", "right": {"link": "foot_r"}, "left": {"link": "foot_l"}, "minimum": 0.04}]})";
-  const gait::GaitStudy s = gait::readGaitStudyFile(f.string());
+  const run::GaitRun s = run::readProblemFile(f.string());
   EXPECT_EQ(s.problem.targetSpeed, 1.3);
   EXPECT_EQ(s.meshIntervals, 20);
   EXPECT_EQ(s.scheme, predgait::ocp::SchemeKind::Trapezoidal);
@@ -218,10 +219,10 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
   EXPECT_EQ(problem.controlBounds(problem.qddotControl(knee)).upper, problem.settings().maxRotationalAcceleration);
   EXPECT_EQ(s.problem.minDuration, 0.2);
   EXPECT_EQ(s.restarts, 1);
-  EXPECT_EQ(gait::GaitStudy().restarts, 2);
+  EXPECT_EQ(run::GaitRun().restarts, 2);
   EXPECT_EQ(s.stallIterations, 150);
   EXPECT_EQ(s.stallRelativeChange, 1e-4);
-  EXPECT_EQ(gait::GaitStudy().stallIterations, 0);
+  EXPECT_EQ(run::GaitRun().stallIterations, 0);
   ASSERT_EQ(s.ipoptOptions.size(), 3u);
   const auto* midline = dynamic_cast<const gait::MidlineGoal*>(s.problem.objective[1].get());
   ASSERT_NE(midline, nullptr);

@@ -14,7 +14,8 @@
 #include "predgait/core/error.hpp"
 #include "predgait/gait/gait_problem.hpp"
 #include "predgait/gait/gait_solution.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/gait/goals/body_point_goals.hpp"
 #include "predgait/gait/goals/coordinate_phase_goal.hpp"
 #include "predgait/gait/goals/effort_goals.hpp"
@@ -474,9 +475,9 @@ TEST(Goals, ProblemFileGoalNamingWhatTheModelLacksFailsBeforeSolving) {
   // The file reads; building the problem (before any solve) names the coordinate.
   const fs::path f = scratchFile("phase.json");
   std::ofstream(f) << problemFile(R"([{"goal": "coordinate_phase", "a": "hip_flexion_l", "b": "tail_lateroflexion"}])");
-  const gait::GaitStudy study = gait::readGaitStudyFile(f.string());
+  const run::GaitRun study = run::readProblemFile(f.string());
   try {
-    gait::GaitStudySetup setup(study);
+    run::GaitRunSetup setup(study);
     ADD_FAILURE() << "a goal on a coordinate the model lacks was accepted";
   } catch (const predgait::Error& e) {
     EXPECT_NE(std::string(e.what()).find("tail_lateroflexion"), std::string::npos) << e.what();
@@ -492,7 +493,7 @@ TEST(Goals, ThePrintedCompositionReadsBackAsTheSame) {
   body = body.substr(0, body.rfind('}'));
   const fs::path f = scratchFile("printed.json");
   std::ofstream(f) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.2, )" << body << "}";
-  const gait::GaitStudy study = gait::readGaitStudyFile(f.string());
+  const run::GaitRun study = run::readProblemFile(f.string());
   EXPECT_EQ(gait::compositionJson(study.problem.objective, study.problem.pathConstraints), printed);
   // And the default list prints as documented.
   const std::string defaults = gait::compositionJson(gait::defaultObjective(), {});

@@ -12,7 +12,8 @@
 
 #include "predgait/core/error.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/model/model.hpp"
@@ -87,11 +88,11 @@ TEST(HipHeight, IsTheHipJointsNotAHigherUnsidedJoint) {
 
 TEST(FitRanges, ComeFromGeometryRangesThenTheProblemsBoundsThenTheModel) {
   const predgait::Model model = predgait::Model::fromFile(predgait::findModelFile("biped3d/biped3d.urdf"));
-  gait::GaitStudy study;
+  run::GaitRun study;
   study.problem.coordinateBounds["knee_angle_r"] = predgait::ocp::Bounds(-1.0, 0.0);
   study.problem.coordinateBounds["hip_flexion_r"] = predgait::ocp::Bounds(-0.3, 0.3);
   study.geometry.coordinateRanges["hip_flexion_r"] = {-0.5, 0.5};
-  const predgait::geometry::MuscleGeometrySettings s = gait::geometryFitSettings(model, study);
+  const predgait::geometry::MuscleGeometrySettings s = run::geometryFitSettings(model, study);
   const int knee = model.findCoordinate("knee_angle_r"), hip = model.findCoordinate("hip_flexion_r");
   const int ankle = model.findCoordinate("ankle_angle_r");
   EXPECT_EQ(predgait::geometry::fitRange(model, s, knee), std::make_pair(-1.0, 0.0));
@@ -112,7 +113,7 @@ TEST(FitRanges, ComeFromGeometryRangesThenTheProblemsBoundsThenTheModel) {
     break;
   }
   study.geometry.coordinateRanges["no_such_coordinate"] = {0.0, 1.0};
-  EXPECT_THROW(gait::geometryFitSettings(model, study), predgait::Error);
+  EXPECT_THROW(run::geometryFitSettings(model, study), predgait::Error);
 }
 
 TEST(ProblemFile, ReadsHipHeightFitRangesAndTheLeftRightOption) {
@@ -123,15 +124,15 @@ TEST(ProblemFile, ReadsHipHeightFitRangesAndTheLeftRightOption) {
     std::ofstream(file) << R"({"model": "biped3d/biped3d.urdf", "speed": 1.2)" << extra << "}";
   };
   write(R"(, "hip_height": 0.9, "left_right_differences": "error", "geometry": {"ranges": {"knee_angle_r": [-1, 0]}})");
-  const gait::GaitStudy s = gait::readGaitStudyFile(file);
+  const run::GaitRun s = run::readProblemFile(file);
   EXPECT_EQ(s.problem.hipHeight, 0.9);
   EXPECT_TRUE(s.leftRightDifferencesAreErrors);
   EXPECT_EQ(s.geometry.coordinateRanges.at("knee_angle_r"), std::make_pair(-1.0, 0.0));
-  EXPECT_FALSE(gait::readGaitStudyFile((write(""), file)).leftRightDifferencesAreErrors);
+  EXPECT_FALSE(run::readProblemFile((write(""), file)).leftRightDifferencesAreErrors);
   for (const char* bad : {R"(, "hip_height": -1)", R"(, "left_right_differences": "maybe")",
                           R"(, "geometry": {"ranges": {"knee_angle_r": [0, -1]}})"}) {
     write(bad);
-    EXPECT_THROW(gait::readGaitStudyFile(file), predgait::InputError) << bad;
+    EXPECT_THROW(run::readProblemFile(file), predgait::InputError) << bad;
   }
   std::filesystem::remove_all(dir);
 }

@@ -11,8 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "predgait/gait/gait_study.hpp"
-#include "predgait/gait/model_variant.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
+#include "predgait/run/model_variant.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "study_file_errors.hpp"
 
@@ -52,7 +53,7 @@ const char* kEveryKind = R"({
 })";
 
 TEST(ModelEditFiles, VariantFileReadsEveryKindWithItsLine) {
-  const gait::ModelVariant v = gait::readModelVariantFile(write("every.json", kEveryKind).string());
+  const run::ModelVariant v = run::readModelVariantFile(write("every.json", kEveryKind).string());
   EXPECT_EQ(v.name, "every-kind");
   EXPECT_EQ(v.description, "one edit of each kind");
   ASSERT_EQ(v.edits.size(), 15u);
@@ -84,7 +85,7 @@ TEST(ModelEditFiles, VariantFileReadsEveryKindWithItsLine) {
 void expectVariantError(const std::string& edits, const std::string& fragment, int line) {
   const fs::path f = write("bad_variant.json", "{\n  \"name\": \"bad\",\n  \"model_edits\": [\n" + edits + "\n  ]\n}\n");
   try {
-    gait::readModelVariantFile(f.string());
+    run::readModelVariantFile(f.string());
     ADD_FAILURE() << "no error for " << edits;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -110,9 +111,9 @@ TEST(ModelEditFiles, BadEntriesAreRefusedNamingFileLineAndKey) {
   expectVariantError(R"(    "scale")", "must be an object", 4);
   // The file itself.
   const fs::path f = write("nameless.json", R"({"model_edits": []})");
-  EXPECT_THROW(gait::readModelVariantFile(f.string()), InputError);
+  EXPECT_THROW(run::readModelVariantFile(f.string()), InputError);
   const fs::path g = write("twice.json", R"({"name": "a", "name": "b", "model_edits": []})");
-  EXPECT_THROW(gait::readModelVariantFile(g.string()), InputError);
+  EXPECT_THROW(run::readModelVariantFile(g.string()), InputError);
 }
 
 TEST(ModelEditFiles, ProblemFileEditsNameTheirLine) {
@@ -128,7 +129,7 @@ TEST(ModelEditFiles, ProblemFileEditsNameTheirLine) {
 // order, and what the gait problem makes of them.
 TEST(ModelEditFiles, ProblemFileWithVariantBuildsTheEditedProblem) {
   const std::string file = std::string(PREDGAIT_TEST_DATA_DIR) + "/problems/model_edits_biped3d.json";
-  const gait::GaitStudy study = gait::readGaitStudyFile(file);
+  const run::GaitRun study = run::readProblemFile(file);
   EXPECT_EQ(study.modelVariant, "biped3d-heavier-thighs");
   ASSERT_EQ(study.modelEdits.size(), 10u);
   EXPECT_EQ(modelEditKind(study.modelEdits[0]), "scale_link_mass");
@@ -137,7 +138,7 @@ TEST(ModelEditFiles, ProblemFileWithVariantBuildsTheEditedProblem) {
   EXPECT_EQ(study.modelEdits[4].where.file, file);
   EXPECT_EQ(study.modelEdits[4].where.line, 6);
 
-  gait::GaitStudySetup setup(study);
+  run::GaitRunSetup setup(study);
   const gait::GaitProblem& p = setup.problem();
   const ModelSpec& s = setup.model().spec();
   EXPECT_EQ(s.appliedEdits.size(), 10u);
@@ -191,7 +192,7 @@ TEST(ModelEditFiles, EditedGeometryIsCachedApartAndSummaryListsTheEdits) {
   "model_edits": [{"edit": "remove_muscles", "muscles": "add_mag_r", "both_sides": true}]
 })";
   std::ostringstream log;
-  const gait::GaitSolution s = gait::runGaitStudy(gait::readGaitStudyFile(problem.string()), (d / "out").string(), log);
+  const gait::GaitSolution s = run::solveGaitRun(run::readProblemFile(problem.string()), (d / "out").string(), log);
   EXPECT_FALSE(fs::exists(d / "biped3d.mtu-polynomials"));
   int edited = 0;
   for (const auto& f : fs::directory_iterator(d))

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "predgait/core/atomic_file.hpp"
-#include "predgait/gait/gait_output.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_output.hpp"
+#include "predgait/run/gait_run.hpp"
 
 namespace gait = predgait::gait;
 namespace fs = std::filesystem;
@@ -22,8 +22,8 @@ namespace {
 fs::path outFolder(const std::string& name) {
   return fs::temp_directory_path() / ("predgait_" + name + "_" + std::to_string(::getpid()));
 }
-gait::GaitStudy plannarWalkerStudy() {
-  gait::GaitStudy s;
+run::GaitRun plannarWalkerStudy() {
+  run::GaitRun s;
   s.modelFile = "planar_walker/planar_walker.urdf";
   s.problem.targetSpeed = 1.2;
   s.meshIntervals = 10;
@@ -35,7 +35,7 @@ gait::GaitStudy plannarWalkerStudy() {
 TEST(PlanarWalker, WalksFromAColdStart) {
   const fs::path out = outFolder("planar_walk");
   std::ostringstream log;
-  const gait::GaitSolution s = gait::runGaitStudy(plannarWalkerStudy(), out.string(), log);
+  const gait::GaitSolution s = run::solveGaitRun(plannarWalkerStudy(), out.string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
   // Speed equals the target.
   EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
@@ -76,22 +76,22 @@ TEST(PlanarWalker, WalksFromAColdStart) {
 
   // A warm start from the written solution converges, faster than the cold
   // start, to an optimum no worse.
-  gait::GaitStudy warm = plannarWalkerStudy();
+  run::GaitRun warm = plannarWalkerStudy();
   warm.initialGuess = (out / "half_cycle.sto").string();
-  const gait::GaitSolution w = gait::runGaitStudy(warm, outFolder("planar_warm").string(), log);
+  const gait::GaitSolution w = run::solveGaitRun(warm, outFolder("planar_warm").string(), log);
   EXPECT_TRUE(w.solve.converged) << w.solve.status;
   EXPECT_LT(w.solve.iterations, s.solve.iterations);
   EXPECT_LT(w.solve.objective, 1.02 * s.solve.objective);
 }
 
 TEST(PlanarWalker, MeshContinuationSolvesTheCoarseMeshFirst) {
-  gait::GaitStudy cold = plannarWalkerStudy();
-  gait::GaitStudy staged = cold;
+  run::GaitRun cold = plannarWalkerStudy();
+  run::GaitRun staged = cold;
   staged.meshContinuation = {6};
   std::ostringstream log;
-  const gait::GaitSolution c = gait::runGaitStudy(cold, outFolder("planar_cold").string(), log);
+  const gait::GaitSolution c = run::solveGaitRun(cold, outFolder("planar_cold").string(), log);
   const fs::path out = outFolder("planar_continuation");
-  const gait::GaitSolution s = gait::runGaitStudy(staged, out.string(), log);
+  const gait::GaitSolution s = run::solveGaitRun(staged, out.string(), log);
   ASSERT_TRUE(c.solve.converged) << c.solve.status;
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
   ASSERT_EQ(s.solve.continuation.size(), 1u);
@@ -111,12 +111,12 @@ TEST(PlanarWalker, MeshContinuationSolvesTheCoarseMeshFirst) {
 }
 
 TEST(PlanarWalker, AnUnfinishedSolveWritesItsLastIterate) {
-  gait::GaitStudy s = plannarWalkerStudy();
+  run::GaitRun s = plannarWalkerStudy();
   s.meshIntervals = 4;
   s.ipoptOptions.push_back({"max_iter", "3"});
   const fs::path out = outFolder("planar_unfinished");
   std::ostringstream log;
-  const gait::GaitSolution sol = gait::runGaitStudy(s, out.string(), log);
+  const gait::GaitSolution sol = run::solveGaitRun(s, out.string(), log);
   EXPECT_FALSE(sol.solve.converged);
   EXPECT_EQ(sol.solve.status, "Maximum_Iterations_Exceeded");
   const auto summary = nlohmann::json::parse(predgait::readFile((out / "summary.json").string()));
@@ -142,21 +142,21 @@ TEST(PlanarWalker, AnUnfinishedSolveWritesItsLastIterate) {
 TEST(PlanarWalker, AWarmStartCarriesTheMultipliersOfTheResultsFolder) {
   std::ostringstream log;
   const fs::path out = outFolder("planar_multipliers_base");
-  const gait::GaitSolution base = gait::runGaitStudy(plannarWalkerStudy(), out.string(), log);
+  const gait::GaitSolution base = run::solveGaitRun(plannarWalkerStudy(), out.string(), log);
   ASSERT_TRUE(base.solve.converged) << base.solve.status;
-  ASSERT_TRUE(fs::exists(out / gait::kSolverStateFileName));
+  ASSERT_TRUE(fs::exists(out / run::kSolverStateFileName));
 
-  gait::GaitStudy step = plannarWalkerStudy();
+  run::GaitRun step = plannarWalkerStudy();
   step.problem.targetSpeed = 1.25;
   step.initialGuess = (out / "half_cycle.sto").string();
-  const gait::GaitSolution point = gait::runGaitStudy(step, outFolder("planar_multipliers_point").string(), log);
+  const gait::GaitSolution point = run::solveGaitRun(step, outFolder("planar_multipliers_point").string(), log);
   step.warmStartMultipliers = true;
   std::ostringstream stepLog;
-  const gait::GaitSolution withDuals = gait::runGaitStudy(step, outFolder("planar_multipliers_duals").string(), stepLog);
+  const gait::GaitSolution withDuals = run::solveGaitRun(step, outFolder("planar_multipliers_duals").string(), stepLog);
   ASSERT_TRUE(point.solve.converged) << point.solve.status;
   ASSERT_TRUE(withDuals.solve.converged) << withDuals.solve.status << "\n" << stepLog.str();
   EXPECT_NE(stepLog.str().find("warm start from the point and multipliers of " +
-                               (out / gait::kSolverStateFileName).string()),
+                               (out / run::kSolverStateFileName).string()),
             std::string::npos)
       << stepLog.str();
   EXPECT_NEAR(withDuals.metrics.speed, 1.25, 1e-6);
@@ -166,26 +166,26 @@ TEST(PlanarWalker, AWarmStartCarriesTheMultipliersOfTheResultsFolder) {
   EXPECT_NEAR(withDuals.solve.objective, point.solve.objective, 0.01 * point.solve.objective);
 
   // The same problem warm-started from its own solution: done at once.
-  gait::GaitStudy same = plannarWalkerStudy();
+  run::GaitRun same = plannarWalkerStudy();
   same.initialGuess = (out / "half_cycle.sto").string();
   same.warmStartMultipliers = true;
-  const gait::GaitSolution again = gait::runGaitStudy(same, outFolder("planar_multipliers_same").string(), log);
+  const gait::GaitSolution again = run::solveGaitRun(same, outFolder("planar_multipliers_same").string(), log);
   ASSERT_TRUE(again.solve.converged) << again.solve.status;
   EXPECT_LE(again.solve.iterations, 10) << "cold: " << base.solve.iterations;
   EXPECT_NEAR(again.solve.objective, base.solve.objective, 1e-3 * base.solve.objective);
 
   // From a 6-interval solve's folder: another NLP, so the point only.
-  gait::GaitStudy coarse = plannarWalkerStudy();
+  run::GaitRun coarse = plannarWalkerStudy();
   coarse.meshIntervals = 6;
   const fs::path coarseOut = outFolder("planar_multipliers_coarse");
-  ASSERT_TRUE(gait::runGaitStudy(coarse, coarseOut.string(), log).solve.converged);
-  gait::GaitStudy mismatched = plannarWalkerStudy();
+  ASSERT_TRUE(run::solveGaitRun(coarse, coarseOut.string(), log).solve.converged);
+  run::GaitRun mismatched = plannarWalkerStudy();
   mismatched.initialGuess = (coarseOut / "half_cycle.sto").string();
   mismatched.warmStartMultipliers = true;
   std::ostringstream mismatchLog;
-  const gait::GaitSolution m = gait::runGaitStudy(mismatched, outFolder("planar_multipliers_mismatch").string(), mismatchLog);
+  const gait::GaitSolution m = run::solveGaitRun(mismatched, outFolder("planar_multipliers_mismatch").string(), mismatchLog);
   EXPECT_TRUE(m.solve.converged) << m.solve.status;
-  EXPECT_NE(mismatchLog.str().find("warning: warm_start \"multipliers\": " + (coarseOut / gait::kSolverStateFileName).string() +
+  EXPECT_NE(mismatchLog.str().find("warning: warm_start \"multipliers\": " + (coarseOut / run::kSolverStateFileName).string() +
                                    ": its multipliers belong to another NLP structure"),
             std::string::npos)
       << mismatchLog.str();

@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -38,7 +38,7 @@ TEST_P(ProblemFileNumbers, AreRefusedNamingFileAndKey) {
   const BadNumber& b = GetParam();
   const fs::path p = writeProblem(b.name, b.extra);
   try {
-    predgait::gait::readGaitStudyFile(p.string());
+    predgait::run::readProblemFile(p.string());
     ADD_FAILURE() << b.extra << " accepted";
   } catch (const predgait::InputError& e) {
     const std::string what = e.what();
@@ -81,7 +81,7 @@ TEST(ProblemFileNumbers, ValidValuesPass) {
                                   ", \"mesh\": {\"intervals\": 4}, \"threads\": 256, \"progress_interval\": 0,"
                                   " \"objective\": [{\"goal\": \"muscle_activation\", \"exponent\": 2}], \"geometry\": {\"samples\": 100,"
                                   " \"length_tolerance\": 1e-3}, \"ipopt\": {\"max_iter\": 12, \"tol\": 1e-3}");
-  const predgait::gait::GaitStudy s = predgait::gait::readGaitStudyFile(p.string());
+  const predgait::run::GaitRun s = predgait::run::readProblemFile(p.string());
   EXPECT_EQ(s.meshIntervals, 4);
   EXPECT_EQ(s.threads, 256);
   ASSERT_EQ(s.problem.objective.size(), 1u);

@@ -13,7 +13,7 @@
 #include "predgait/analysis/principal_components.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/run_comparison.hpp"
+#include "predgait/study/run_comparison.hpp"
 
 using namespace predgait;
 namespace fs = std::filesystem;
@@ -32,7 +32,7 @@ TimeSeriesTable table(const std::string& name, const Eigen::VectorXd& t, std::ve
 // A run whose tail lateroflexion lags left hip extension by `tailLag` of
 // the cycle and whose tail angular momentum opposes the legs' with ratio
 // `tailShare`. Times are uneven (as Radau's), the stride `T` long.
-gait::RunResults syntheticRun(const std::string& name, double T, double tailLag, double tailShare, double amplitude) {
+study::RunResults syntheticRun(const std::string& name, double T, double tailLag, double tailShare, double amplitude) {
   const int rows = 61;
   Eigen::VectorXd t(rows);
   for (int i = 0; i < rows; ++i) {
@@ -44,7 +44,7 @@ gait::RunResults syntheticRun(const std::string& name, double T, double tailLag,
     for (int i = 0; i < rows; ++i) y[i] = a * std::sin(2 * M_PI * (t[i] / T - lag));
     return y;
   };
-  gait::RunResults r;
+  study::RunResults r;
   r.name = name;
   r.converged = true;
   r.iterations = 100;
@@ -71,8 +71,8 @@ gait::RunResults syntheticRun(const std::string& name, double T, double tailLag,
   return r;
 }
 
-gait::RunComparisonSettings settings() {
-  gait::RunComparisonSettings s;
+study::RunComparisonSettings settings() {
+  study::RunComparisonSettings s;
   s.amplitudeCoordinates = {"tail_lateroflexion"};
   s.phaseLags = {{"tail vs left hip extension", {"hip_flexion_l", true}, {"tail_lateroflexion", false}}};
   s.lagsAgainstReference = {"tail_lateroflexion"};
@@ -85,9 +85,9 @@ gait::RunComparisonSettings settings() {
 }  // namespace
 
 TEST(RunComparison, SyntheticRunsHaveTheirKnownMeasures) {
-  const gait::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
-  const gait::RunResults variant = syntheticRun("variant", 0.6, 0.45, 0.8, 4.0);
-  const gait::RunComparison c = gait::compareRun(variant, nominal, settings());
+  const study::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
+  const study::RunResults variant = syntheticRun("variant", 0.6, 0.45, 0.8, 4.0);
+  const study::RunComparison c = study::compareRun(variant, nominal, settings());
   EXPECT_NEAR(c.amplitudes.at(0).second, 8.0, 0.05);  // 2 x amplitude, resampled
   // The tail lags hip extension by 0.45 of the cycle: 162 degrees.
   EXPECT_NEAR(c.phaseLags.at(0).second, 162.0, 1.0);
@@ -100,7 +100,7 @@ TEST(RunComparison, SyntheticRunsHaveTheirKnownMeasures) {
   EXPECT_NEAR(c.meanActivationOverCycle, 0.3, 1e-12);  // a_r and b_r only
   // Legs and tail cancel: opposite PC1 loadings in the ratio of their swings.
   ASSERT_EQ(c.momentum.size(), 1u);
-  const gait::MomentumAxis& m = c.momentum[0];
+  const study::MomentumAxis& m = c.momentum[0];
   ASSERT_EQ(m.segments, (std::vector<std::string>{"legs", "tail", "head"}));
   EXPECT_GT(m.pc1Loadings[0], 0.0);
   EXPECT_LT(m.pc1Loadings[1], 0.0);
@@ -120,32 +120,32 @@ TEST(RunComparison, SyntheticRunsHaveTheirKnownMeasures) {
 // which flips the PCA's own sign; the comparison signs every run's PC1 to
 // agree with the reference's, so the legs stay positive in both rows.
 TEST(RunComparison, Pc1LoadingsAreSignedToAgreeWithTheReference) {
-  const gait::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
-  const gait::RunResults heavyTail = syntheticRun("heavy_tail", 0.5, 0.1, 1.5, 10.0);
-  const gait::RunComparison c = gait::compareRun(heavyTail, nominal, settings());
-  const gait::MomentumAxis& m = c.momentum.at(0);
+  const study::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
+  const study::RunResults heavyTail = syntheticRun("heavy_tail", 0.5, 0.1, 1.5, 10.0);
+  const study::RunComparison c = study::compareRun(heavyTail, nominal, settings());
+  const study::MomentumAxis& m = c.momentum.at(0);
   EXPECT_GT(m.pc1Loadings[0], 0.0) << "legs, as in the reference";
   EXPECT_LT(m.pc1Loadings[1], 0.0) << "the tail against them";
   EXPECT_NEAR(m.pc1Loadings[1] / m.pc1Loadings[0], -1.5, 1e-3);
   // Without the alignment the PCA would have made the tail's loading positive.
   EXPECT_GT(analysis::principalComponents(m.segmentHistory).loadings(1, 0), 0.0);
-  const gait::RunComparison self = gait::compareRun(heavyTail, heavyTail, settings());
+  const study::RunComparison self = study::compareRun(heavyTail, heavyTail, settings());
   EXPECT_GT(self.momentum.at(0).pc1Loadings[1], 0.0) << "against itself the PCA's own sign stands";
 }
 
 TEST(RunComparison, AbsentCoordinatesAreAbsentMeasuresAndAMissingColumnIsNamed) {
-  const gait::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
-  gait::RunResults noTail = syntheticRun("no_tail", 0.5, 0.1, 0.8, 10.0);
+  const study::RunResults nominal = syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0);
+  study::RunResults noTail = syntheticRun("no_tail", 0.5, 0.1, 0.8, 10.0);
   noTail.coordinates.columns.pop_back();
   noTail.coordinates.values.conservativeResize(Eigen::NoChange, 2);
-  const gait::RunComparison c = gait::compareRun(noTail, nominal, settings());
+  const study::RunComparison c = study::compareRun(noTail, nominal, settings());
   EXPECT_TRUE(std::isnan(c.amplitudes.at(0).second));
   EXPECT_TRUE(std::isnan(c.phaseLags.at(0).second));
   EXPECT_TRUE(std::isnan(c.coordinateRmsd.at(1).second));
-  gait::RunComparisonSettings s = settings();
+  study::RunComparisonSettings s = settings();
   s.activationSide = "_x";
   try {
-    gait::compareRun(nominal, nominal, s);
+    study::compareRun(nominal, nominal, s);
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no muscle activation ends in _x"), std::string::npos) << e.what();
@@ -155,10 +155,10 @@ TEST(RunComparison, AbsentCoordinatesAreAbsentMeasuresAndAMissingColumnIsNamed) 
 TEST(RunComparison, ResultsFoldersAreReadBackAndReported) {
   const fs::path dir = fs::temp_directory_path() / ("predgait_run_comparison_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  std::vector<gait::RunResults> runs = {syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0),
+  std::vector<study::RunResults> runs = {syntheticRun("nominal", 0.5, 0.1, 0.8, 10.0),
                                         syntheticRun("synchronized", 0.5, 0.4, 0.2, 10.0)};
-  std::vector<gait::RunResults> read;
-  for (const gait::RunResults& r : runs) {
+  std::vector<study::RunResults> read;
+  for (const study::RunResults& r : runs) {
     const fs::path f = dir / r.name;
     fs::create_directories(f);
     writeStorageFile((f / "coordinates.mot").string(), r.coordinates);
@@ -172,21 +172,21 @@ TEST(RunComparison, ResultsFoldersAreReadBackAndReported) {
                             "objective_term_goals": {"muscle activation": "muscle_activation",
                                                      "motor activation": "motor_activation",
                                                      "joint acceleration": "joint_acceleration"}})");
-    read.push_back(gait::readRunResults(r.name, f.string()));
+    read.push_back(study::readRunResults(r.name, f.string()));
   }
-  std::vector<gait::RunComparison> cmp;
-  for (const gait::RunResults& r : read) cmp.push_back(gait::compareRun(r, read[0], settings()));
+  std::vector<study::RunComparison> cmp;
+  for (const study::RunResults& r : read) cmp.push_back(study::compareRun(r, read[0], settings()));
   EXPECT_NEAR(cmp[1].muscleEffort, 0.3, 0.0);
   EXPECT_NEAR(cmp[1].phaseLags[0].second, 144.0, 1.0);
   EXPECT_NEAR(cmp[0].phaseLags[0].second, 36.0, 1.0);
-  gait::writeRunComparisonReport(cmp, read, settings(), (dir / "report").string(), "tail_tests", "Tail tests",
+  study::writeRunComparisonReport(cmp, read, settings(), (dir / "report").string(), "tail_tests", "Tail tests",
                                  "synchronized");
   // The same through a report description, the reference named second.
-  gait::RunComparisonReport report;
+  study::RunComparisonReport report;
   report.reference = "nominal";
   report.basename = "again";
   report.settings = settings();
-  gait::writeRunComparisonReport(report, {{"synchronized", (dir / "synchronized").string()}, {"nominal", (dir / "nominal").string()}},
+  study::writeRunComparisonReport(report, {{"synchronized", (dir / "synchronized").string()}, {"nominal", (dir / "nominal").string()}},
                                  (dir / "report").string());
   EXPECT_EQ(readFile((dir / "report" / "again.json").string()).substr(0, 200),
             readFile((dir / "report" / "tail_tests.json").string()).substr(0, 200));
@@ -199,7 +199,7 @@ TEST(RunComparison, ResultsFoldersAreReadBackAndReported) {
   // A folder without its tables is a clear error naming the file.
   fs::remove(dir / "nominal" / "muscles.sto");
   try {
-    gait::readRunResults("nominal", (dir / "nominal").string());
+    study::readRunResults("nominal", (dir / "nominal").string());
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("has no muscles.sto"), std::string::npos) << e.what();
@@ -208,7 +208,7 @@ TEST(RunComparison, ResultsFoldersAreReadBackAndReported) {
 }
 
 TEST(RunComparison, ReportSettingsAreReadStrictly) {
-  const gait::RunComparisonReport r = gait::parseRunComparisonReport(
+  const study::RunComparisonReport r = study::parseRunComparisonReport(
       R"({"title": "Tail tests", "reference": "nominal", "highlight": "sync", "basename": "tail_tests", "samples": 64,
           "peak_to_peak": ["pelvis_rotation"],
           "phase_lags": [{"label": "tail vs left hip extension", "a": "-hip_flexion_l", "b": "tail_lateroflexion"}],
@@ -225,7 +225,7 @@ TEST(RunComparison, ReportSettingsAreReadStrictly) {
   EXPECT_EQ(r.settings.momentumAxes, (std::vector<char>{'y', 'z'}));
   auto expectError = [](const std::string& json, const std::string& part) {
     try {
-      gait::parseRunComparisonReport(json, "study.json");
+      study::parseRunComparisonReport(json, "study.json");
       FAIL() << "no error for " << json;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();

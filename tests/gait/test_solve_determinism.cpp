@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "predgait/core/atomic_file.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 
 namespace gait = predgait::gait;
 namespace fs = std::filesystem;
@@ -32,8 +32,8 @@ fs::path outFolder(const std::string& name) {
 
 // A small mesh with two evaluation threads, so that the thread pool's work
 // split is part of what must not matter.
-gait::GaitStudy smallWalk() {
-  gait::GaitStudy s;
+run::GaitRun smallWalk() {
+  run::GaitRun s;
   s.modelFile = "planar_walker/planar_walker.urdf";
   s.problem.targetSpeed = 1.2;
   s.meshIntervals = 6;
@@ -54,8 +54,8 @@ std::set<std::string> filesUnder(const fs::path& root) {
 TEST(SolveDeterminism, SameStudyTwiceWritesIdenticalFiles) {
   const fs::path a = outFolder("determinism_a"), b = outFolder("determinism_b");
   std::ostringstream log;
-  const gait::GaitSolution first = gait::runGaitStudy(smallWalk(), a.string(), log);
-  const gait::GaitSolution second = gait::runGaitStudy(smallWalk(), b.string(), log);
+  const gait::GaitSolution first = run::solveGaitRun(smallWalk(), a.string(), log);
+  const gait::GaitSolution second = run::solveGaitRun(smallWalk(), b.string(), log);
   ASSERT_TRUE(first.solve.converged) << first.solve.status << "\n" << log.str();
   EXPECT_EQ(first.solve.iterations, second.solve.iterations);
   EXPECT_EQ(first.solve.objective, second.solve.objective);  // exactly: same path, same bits
@@ -87,11 +87,11 @@ TEST(SolveDeterminism, SameStudyTwiceWritesIdenticalFiles) {
 // and 222 as its second). MUMPS picks SCOTCH itself only on larger systems,
 // so here it is asked for by name.
 TEST(SolveDeterminism, SameStudyTwiceWithScotchOrderingTakesTheSamePath) {
-  gait::GaitStudy s = smallWalk();
+  run::GaitRun s = smallWalk();
   s.ipoptOptions = {{"mumps_pivot_order", "3"}};
   std::ostringstream log;
-  const gait::GaitSolution first = gait::runGaitStudy(s, outFolder("determinism_scotch_a").string(), log);
-  const gait::GaitSolution second = gait::runGaitStudy(s, outFolder("determinism_scotch_b").string(), log);
+  const gait::GaitSolution first = run::solveGaitRun(s, outFolder("determinism_scotch_a").string(), log);
+  const gait::GaitSolution second = run::solveGaitRun(s, outFolder("determinism_scotch_b").string(), log);
   ASSERT_TRUE(first.solve.converged) << first.solve.status << "\n" << log.str();
   EXPECT_EQ(first.solve.iterations, second.solve.iterations);
   EXPECT_EQ(first.solve.objective, second.solve.objective);
@@ -105,18 +105,18 @@ TEST(SolveDeterminism, SolverSetsScotchToOneThreadUnlessTheUserChose) {
   // The variable is read by SCOTCH at each ordering, so a test may change it.
   const char* before = std::getenv("SCOTCH_PTHREAD_NUMBER");
   const std::string saved = before ? before : "";
-  gait::GaitStudy s = smallWalk();
+  run::GaitRun s = smallWalk();
   s.meshIntervals = 3;
   s.ipoptOptions = {{"max_iter", "1"}};
   std::ostringstream log;
 
   unsetenv("SCOTCH_PTHREAD_NUMBER");
-  gait::runGaitStudy(s, outFolder("determinism_env").string(), log);
+  run::solveGaitRun(s, outFolder("determinism_env").string(), log);
   ASSERT_NE(std::getenv("SCOTCH_PTHREAD_NUMBER"), nullptr);
   EXPECT_STREQ(std::getenv("SCOTCH_PTHREAD_NUMBER"), "1");
 
   setenv("SCOTCH_PTHREAD_NUMBER", "2", 1);
-  gait::runGaitStudy(s, outFolder("determinism_env").string(), log);
+  run::solveGaitRun(s, outFolder("determinism_env").string(), log);
   EXPECT_STREQ(std::getenv("SCOTCH_PTHREAD_NUMBER"), "2");
 
   if (before) setenv("SCOTCH_PTHREAD_NUMBER", saved.c_str(), 1);

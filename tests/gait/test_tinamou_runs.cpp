@@ -8,19 +8,19 @@
 #include <filesystem>
 #include <sstream>
 
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 
 namespace fs = std::filesystem;
 
 TEST(Tinamou, RunsFromAColdStartOnACoarseMesh) {
-  predgait::gait::GaitStudy study;
+  predgait::run::GaitRun study;
   study.modelFile = "tinamou/tinamou.urdf";
   study.problem.targetSpeed = 2.62;
   study.meshIntervals = 10;
   study.progressInterval = 0;
   const fs::path out = fs::temp_directory_path() / ("predgait_tinamou_run_" + std::to_string(::getpid()));
   std::ostringstream log;
-  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, out.string(), log);
+  const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, out.string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
   EXPECT_NEAR(s.metrics.speed, 2.62, 1e-6);
   // Running: the foot is on the ground for less than half the stride.

@@ -13,8 +13,8 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_output.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_output.hpp"
+#include "predgait/run/gait_run.hpp"
 #include "predgait/io/time_series.hpp"
 
 namespace gait = predgait::gait;
@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-gait::GaitStudy tinyStudy() {
-  gait::GaitStudy s;
+run::GaitRun tinyStudy() {
+  run::GaitRun s;
   s.modelFile = "planar_walker/planar_walker.urdf";
   s.problem.targetSpeed = 1.2;
   s.problem.muscles.model = gait::MuscleModel::Simple;
@@ -41,8 +41,8 @@ protected:
     out_ = fs::temp_directory_path() / ("predgait_guess_" + std::to_string(::getpid()));
     fs::remove_all(out_);
     std::ostringstream log;
-    solution_ = new gait::GaitSolution(gait::runGaitStudy(tinyStudy(), out_.string(), log));
-    setup_ = new gait::GaitStudySetup(tinyStudy());
+    solution_ = new gait::GaitSolution(run::solveGaitRun(tinyStudy(), out_.string(), log));
+    setup_ = new run::GaitRunSetup(tinyStudy());
   }
   static void TearDownTestSuite() {
     delete setup_;
@@ -54,7 +54,7 @@ protected:
   static fs::path resultFolder() { return solution_->resultsFolder; }
   static inline fs::path out_;
   static inline gait::GaitSolution* solution_ = nullptr;
-  static inline gait::GaitStudySetup* setup_ = nullptr;
+  static inline run::GaitRunSetup* setup_ = nullptr;
 };
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -82,7 +82,7 @@ TEST_F(WarmStartGuess, FullCycleTablesHaveNoRepeatedLastRow) {
 TEST_F(WarmStartGuess, OwnCoordinatesMotReadsAsAGuessInRadians) {
   std::ostringstream log;
   const predgait::ocp::Trajectory g =
-      gait::readGaitGuess((resultFolder() / "coordinates.mot").string(), setup_->problem(), log);
+      run::readGaitGuess((resultFolder() / "coordinates.mot").string(), setup_->problem(), log);
   const predgait::ocp::Trajectory& half = solution_->halfCycle;
   ASSERT_EQ(g.numNodes(), half.numNodes());
   EXPECT_NEAR(g.finalTime(), half.finalTime(), 1e-9);
@@ -100,7 +100,7 @@ TEST_F(WarmStartGuess, OwnCoordinatesMotReadsAsAGuessInRadians) {
 TEST_F(WarmStartGuess, OwnHalfCycleMatchesSilently) {
   std::ostringstream log;
   const predgait::ocp::Trajectory g =
-      gait::readGaitGuess((resultFolder() / "half_cycle.sto").string(), setup_->problem(), log);
+      run::readGaitGuess((resultFolder() / "half_cycle.sto").string(), setup_->problem(), log);
   EXPECT_EQ(g.stateNames.size(), setup_->problem().stateNames().size());
   EXPECT_EQ(log.str(), "");
 }
@@ -113,7 +113,7 @@ TEST_F(WarmStartGuess, UnknownColumnIsAnErrorNamingIt) {
   predgait::writeFileAtomically(bad.string(), replaced(text, "\t" + q0 + "\t", "\t" + q0 + "_typo\t"));
   std::ostringstream log;
   try {
-    gait::readGaitGuess(bad.string(), setup_->problem(), log);
+    run::readGaitGuess(bad.string(), setup_->problem(), log);
     ADD_FAILURE() << "accepted";
   } catch (const predgait::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(q0 + "_typo"), std::string::npos) << e.what();
@@ -122,7 +122,7 @@ TEST_F(WarmStartGuess, UnknownColumnIsAnErrorNamingIt) {
   // "subset" (a warm start from a variant with more elements) leaves the
   // column out, says so, and starts that coordinate from mid-bounds.
   std::ostringstream subsetLog;
-  const predgait::ocp::Trajectory t = gait::readGaitGuess(bad.string(), setup_->problem(), subsetLog, true);
+  const predgait::ocp::Trajectory t = run::readGaitGuess(bad.string(), setup_->problem(), subsetLog, true);
   EXPECT_NE(subsetLog.str().find("left out: " + q0 + "_typo"), std::string::npos) << subsetLog.str();
   EXPECT_EQ(std::count(t.stateNames.begin(), t.stateNames.end(), q0), 0);
   fs::remove(bad);
@@ -135,8 +135,8 @@ TEST_F(WarmStartGuess, InDegreesIsHonoured) {
   predgait::writeStorageFile(deg.string(), predgait::inDegrees(t, setup_->problem().model()));
   std::ostringstream log;
   const predgait::ocp::Trajectory a =
-      gait::readGaitGuess((resultFolder() / "half_cycle.sto").string(), setup_->problem(), log);
-  const predgait::ocp::Trajectory b = gait::readGaitGuess(deg.string(), setup_->problem(), log);
+      run::readGaitGuess((resultFolder() / "half_cycle.sto").string(), setup_->problem(), log);
+  const predgait::ocp::Trajectory b = run::readGaitGuess(deg.string(), setup_->problem(), log);
   ASSERT_EQ(a.states.cols(), b.states.cols());
   EXPECT_LT((a.states - b.states).cwiseAbs().maxCoeff(), 1e-7);
   fs::remove(deg);

@@ -11,7 +11,7 @@
 #include <iostream>
 #include <string>
 
-#include "predgait/gait/model_variant.hpp"
+#include "predgait/run/model_variant.hpp"
 #include "predgait/geometry/muscle_path.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_edits.hpp"
@@ -19,7 +19,7 @@
 #include "predgait/model/model_parser.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 
 namespace mb = predgait::multibody;
 namespace geo = predgait::geometry;
@@ -35,7 +35,7 @@ const predgait::Model& coelophysis() {
 
 predgait::Model variant(const std::string& name) {
   predgait::ModelSpec spec = predgait::readModelFile(shipped("coelophysis/coelophysis.urdf"));
-  const auto v = predgait::gait::readModelVariantFile(predgait::gait::modelVariantFile("coelophysis/variants", name));
+  const auto v = predgait::run::readModelVariantFile(predgait::examples::modelVariantFile("coelophysis/variants", name));
   predgait::applyModelEdits(spec, v.edits);
   return predgait::Model(std::move(spec));
 }
@@ -177,7 +177,7 @@ TEST(CoelophysisModel, ComVariantsMoveTheTrunkAndThoraxComs) {
 
 TEST(CoelophysisModel, VariantErrors) {
   try {
-    predgait::gait::modelVariantFile("coelophysis/variants", "no-such-variant");
+    predgait::examples::modelVariantFile("coelophysis/variants", "no-such-variant");
     FAIL() << "an unknown variant name is an error";
   } catch (const predgait::Error& e) {
     EXPECT_NE(std::string(e.what()).find("no-such-variant"), std::string::npos) << e.what();
@@ -186,7 +186,7 @@ TEST(CoelophysisModel, VariantErrors) {
   // distal-tail-joints on a model without a tail.
   predgait::ModelSpec tinamou = predgait::readModelFile(shipped("tinamou/tinamou.urdf"));
   const auto v =
-      predgait::gait::readModelVariantFile(predgait::gait::modelVariantFile("coelophysis/variants", "distal-tail-joints"));
+      predgait::run::readModelVariantFile(predgait::examples::modelVariantFile("coelophysis/variants", "distal-tail-joints"));
   try {
     predgait::applyModelEdits(tinamou, v.edits);
     FAIL() << "distal-tail-joints cannot apply to the tinamou";

@@ -13,7 +13,7 @@
 
 #include "ocp_test_problems.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 #include "predgait/numdiff/central_difference.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
@@ -215,12 +215,12 @@ TEST(Hessian, IpoptRefusesExactWithoutAHessian) {
 // variable's range), random multipliers.
 namespace {
 void checkGait(const std::string& model, double speed, int intervals, double tolerance) {
-  gait::GaitStudy study;
+  run::GaitRun study;
   study.modelFile = model;
   study.problem.targetSpeed = speed;
   study.meshIntervals = intervals;
   study.threads = 2;
-  gait::GaitStudySetup setup(study);
+  run::GaitRunSetup setup(study);
   Transcription& t = setup.transcription();
   std::mt19937 rng(5);
   const int n = t.numVariables(), m = t.numConstraints();
@@ -253,12 +253,12 @@ TEST(Hessian, CoarseTinamou) { checkGait("tinamou/tinamou.urdf", 2.62, 2, 1e-5);
 TEST(Hessian, PlanarWalkerBitIdenticalForOneAndTwoThreads) {
   std::vector<std::vector<double>> values;
   for (int threads : {1, 2}) {
-    gait::GaitStudy study;
+    run::GaitRun study;
     study.modelFile = "planar_walker/planar_walker.urdf";
     study.problem.targetSpeed = 1.2;
     study.meshIntervals = 3;
     study.threads = threads;
-    gait::GaitStudySetup setup(study);
+    run::GaitRunSetup setup(study);
     Transcription& t = setup.transcription();
     const Point p = randomPoint(t, 21);
     values.emplace_back(t.numHessianNonzeros());

@@ -86,7 +86,7 @@ TEST(Osim2dGait, LoadsWithTheFilesMassCoordinatesAndMuscles) {
   REQUIRE_MODEL();
   File file(path);
   const predgait::ModelSpec spec = predgait::importOsimFile(path);
-  const predgait::Model model = predgait::Model::fromFile(path);
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(path));
 
   double mass = 0.0;
   for (const XMLElement* b : all(file.doc, "Body")) mass += numberOf(b, "mass");
@@ -220,7 +220,7 @@ predgait::CoordinateFunction functionOf(const XMLElement* location) {
 TEST(Osim2dGait, MuscleLengthsMatchTheFilesPathsOnTheSimbodySkeleton) {
   REQUIRE_MODEL();
   File file(path);
-  const predgait::Model model = predgait::Model::fromFile(path);
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(path));
   const std::vector<predgait::geometry::MusclePath> paths = predgait::geometry::musclePaths(model);
   predgait::multibody::TreeData data(model.tree());
   // The file's joints have identity child frames: Simbody's link frames are
@@ -293,7 +293,7 @@ TEST(Osim2dGait, MuscleLengthsMatchTheFilesPathsOnTheSimbodySkeleton) {
 
 TEST(Osim2dGait, MomentArmsMatchCentralDifferences) {
   REQUIRE_MODEL();
-  const predgait::Model model = predgait::Model::fromFile(path);
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(path));
   std::mt19937 rng(7);
   for (const predgait::geometry::MusclePath& path : predgait::geometry::musclePaths(model)) {
     for (int sample = 0; sample < 10; ++sample) {

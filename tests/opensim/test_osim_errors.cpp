@@ -13,6 +13,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/opensim/osim_importer.hpp"
+#include "predgait/run/model_file.hpp"
 
 namespace {
 
@@ -95,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(Files, BadOsimTest, ::testing::ValuesIn(kBadFiles),
                          [](const ::testing::TestParamInfo<BadOsim>& info) { return std::string(info.param.file); });
 
 TEST(OsimErrors, TheBaseOfTheBadFilesIsValid) {
-  const predgait::Model model = predgait::Model::fromFile(dataPath("bad_osim/base.osim"));
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(dataPath("bad_osim/base.osim")));
   EXPECT_EQ(model.numCoordinates(), 2);
   EXPECT_EQ(model.spec().muscles.size(), 1u);
   EXPECT_EQ(model.spec().contacts.size(), 1u);
@@ -137,7 +138,8 @@ TEST(OsimErrors, UnreadableFilesAreNamed) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
   }
   EXPECT_THROW(predgait::importOsimFile(dataPath("bad_osim")), predgait::InputError);
-  EXPECT_THROW(predgait::Model::fromFile(path), predgait::InputError);  // .osim through Model too
+  EXPECT_THROW(predgait::Model::fromFile(path), predgait::InputError);  // Model::fromFile reads URDF only: a clear error
+  EXPECT_THROW(predgait::run::readModelFile(path), predgait::InputError);  // the reader chosen by extension
 }
 
 }  // namespace

@@ -341,7 +341,7 @@ TEST(OsimImport, CustomJointAxesThatFollowACoordinateThroughFunctions) {
   // through a polynomial; rotation3 is -q + 0.1. OpenSim's definition
   // (Simbody's FunctionBased mobilizer: translations in the parent frame,
   // then the rotations body-fixed), written out here with the file's numbers.
-  const predgait::Model model = predgait::Model::fromFile(dataPath("good_osim/coupled_knee.osim"));
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(dataPath("good_osim/coupled_knee.osim")));
   ASSERT_EQ(model.numCoordinates(), 2);
   EXPECT_EQ(model.tree().size(), 5);  // hip, knee, and three coupled knee axes
   const int hip = model.findCoordinate("hip_flexion"), knee = model.findCoordinate("knee_angle");

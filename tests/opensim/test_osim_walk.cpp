@@ -9,7 +9,8 @@
 #include <sstream>
 
 #include "predgait_support/reference_data.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "coupled_knees.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/model/model_locator.hpp"
@@ -19,14 +20,14 @@
 TEST(Osim2dGait, WalksFromAColdStart) {
   const std::string reference = predgait::referenceDataDir();
   if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
-  predgait::gait::GaitStudy study;
+  predgait::run::GaitRun study;
   study.modelFile = reference + "/opensim-2d-gait/2D_gait.osim";
   study.problem.targetSpeed = 1.2;
   study.meshIntervals = 10;
   study.progressInterval = 0;
   const auto out = std::filesystem::temp_directory_path() / ("predgait_osim2d_" + std::to_string(::getpid()));
   std::ostringstream log;
-  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, out.string(), log);
+  const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, out.string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
   EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
   EXPECT_GT(s.metrics.dutyFactor, 0.2);
@@ -47,15 +48,15 @@ TEST(Osim2dGait, WalksWithKneeCentresThatFollowTheKneeAngle) {
   std::filesystem::create_directories(out);
   const std::string modelFile = (out / "2D_gait_sliding_knees.urdf").string();
   predgait::writeModelFile(spec, modelFile);
-  predgait::gait::GaitStudy study;
+  predgait::run::GaitRun study;
   study.modelFile = modelFile;
   study.problem.targetSpeed = 1.2;
   study.meshIntervals = 10;
   study.progressInterval = 0;
   std::ostringstream log;
-  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, (out / "result").string(), log);
+  const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, (out / "result").string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
-  const predgait::Model model = predgait::Model::fromFile(modelFile);
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(modelFile));
   EXPECT_TRUE(model.tree().hasCoupledNodes());
   EXPECT_EQ(model.tree().size(), model.numCoordinates() + 4);
   EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
@@ -72,8 +73,8 @@ TEST(Osim2dGait, MocosPredictionProblemFileConvergesFromAColdStart) {
   if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
   // The file names the model through ${PREDGAIT_REFERENCE_DATA}.
   ::setenv("PREDGAIT_REFERENCE_DATA", reference.c_str(), 0);
-  predgait::gait::GaitStudy study =
-      predgait::gait::readGaitStudyFile(std::string(PREDGAIT_SOURCE_DIR) + "/examples/problems/moco_2d_walk.json");
+  predgait::run::GaitRun study =
+      predgait::run::readProblemFile(std::string(PREDGAIT_SOURCE_DIR) + "/examples/problems/moco_2d_walk.json");
   EXPECT_EQ(study.meshIntervals, 50);
   ASSERT_EQ(study.problem.objective.size(), 2u);
   EXPECT_EQ(study.problem.objective[0]->kind(), "muscle_excitation");
@@ -82,7 +83,7 @@ TEST(Osim2dGait, MocosPredictionProblemFileConvergesFromAColdStart) {
   study.progressInterval = 0;
   const auto out = std::filesystem::temp_directory_path() / ("predgait_moco2d_" + std::to_string(::getpid()));
   std::ostringstream log;
-  const predgait::gait::GaitSolution s = predgait::gait::runGaitStudy(study, out.string(), log);
+  const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, out.string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
   EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
   EXPECT_GE(s.halfCycleDuration, 0.4 - 1e-9);

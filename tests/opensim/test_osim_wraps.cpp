@@ -120,7 +120,7 @@ TEST(OsimWraps, LengthsMatchHandGeometryOnTheSimbodySkeleton) {
   tinyxml2::XMLDocument doc;
   ASSERT_EQ(doc.LoadFile(kFile.c_str()), tinyxml2::XML_SUCCESS);
   const XMLElement* root = doc.RootElement();
-  const predgait::Model model = predgait::Model::fromFile(kFile);
+  const predgait::Model model = predgait::Model(predgait::importOsimFile(kFile));
   const std::vector<predgait::geometry::MusclePath> paths = predgait::geometry::musclePaths(model);
   predgait::multibody::TreeData data(model.tree());
   std::mt19937 rng(44);

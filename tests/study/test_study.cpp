@@ -13,13 +13,15 @@
 #include <thread>
 
 #include "predgait/core/error.hpp"
-#include "predgait/gait/study.hpp"
-#include "predgait/gait/study_runner.hpp"
+#include "predgait/study/study.hpp"
+#include "predgait/study/study_runner.hpp"
 #include "run_cli.hpp"
 
 namespace fs = std::filesystem;
 using namespace predgait;
 using namespace predgait::gait;
+using namespace predgait::run;
+using namespace predgait::study;
 using predgait::testing::CliProcess;
 using predgait::testing::slurp;
 

@@ -9,7 +9,8 @@
 #include <string>
 
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 
 namespace predgait::testing {
 
@@ -21,13 +22,13 @@ inline std::filesystem::path gaitScratchFolder() {
   return d;
 }
 
-/// Writes `json` as problem.json and expects readGaitStudyFile to refuse it
+/// Writes `json` as problem.json and expects readProblemFile to refuse it
 /// with a message holding `fragment` and the file's name (and `line`, if > 0).
 inline void expectStudyFileError(const std::string& json, const std::string& fragment, int line = 0) {
   const std::filesystem::path f = gaitScratchFolder() / "problem.json";
   std::ofstream(f) << json;
   try {
-    gait::readGaitStudyFile(f.string());
+    run::readProblemFile(f.string());
     ADD_FAILURE() << "no error for " << json;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();

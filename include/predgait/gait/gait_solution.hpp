@@ -13,7 +13,7 @@
 
 #include "predgait/gait/gait_metrics.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/io/time_series.hpp"
+#include "predgait/core/time_series_table.hpp"
 #include "predgait/ocp/trajectory.hpp"
 
 namespace predgait::gait {
@@ -31,7 +31,7 @@ struct SolveSummary {
   int meshIntervals = 0;
   std::string scheme;
   int variables = 0, constraints = 0, jacobianNonzeros = 0;
-  /// The coarse solves of a mesh continuation (GaitStudy::meshContinuation),
+  /// The coarse solves of a mesh continuation (GaitRun::meshContinuation),
   /// in order; their time is not in solveSeconds.
   struct Stage {
     int meshIntervals = 0;
@@ -41,7 +41,7 @@ struct SolveSummary {
     double solveSeconds = 0.0;
   };
   std::vector<Stage> continuation;
-  /// The restarts from the solve's own last iterate (GaitStudy::restarts):
+  /// The restarts from the solve's own last iterate (GaitRun::restarts):
   /// after how many iterations in all, and why the solve before had ended.
   /// iterations and solveSeconds include them.
   struct Restart {
@@ -57,7 +57,7 @@ struct SolveSummary {
 
 struct GaitSolution {
   SolveSummary solve;
-  /// Where runGaitStudy wrote it (the --out folder, or FOLDER.unconverged
+  /// Where solveGaitRun wrote it (the --out folder, or FOLDER.unconverged
   /// beside a converged result); empty if not written.
   std::string resultsFolder;
   double targetSpeed = 0.0;

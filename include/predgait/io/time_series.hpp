@@ -1,5 +1,5 @@
 #pragma once
-// Time series tables and their files: OpenSim storage (.sto/.mot, readable by
+// Time series tables' files: OpenSim storage (.sto/.mot, readable by
 // OpenSim's tools and plotter) and CSV. Every writer is atomic (a temporary
 // file renamed into place), so a crash never leaves half a file.
 #include <string>
@@ -7,20 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "predgait/core/time_series_table.hpp"
+
 namespace predgait {
-
-struct TimeSeriesTable {
-  std::string name;                  ///< first header line of a .sto
-  std::vector<std::string> columns;  ///< labels, time excluded
-  Eigen::VectorXd time;
-  Eigen::MatrixXd values;  ///< rows: times; columns: labels
-  /// Written as inDegrees=yes/no; set by the caller when the angle columns
-  /// have been converted (predgait works in radians internally).
-  bool inDegrees = false;
-
-  int numRows() const { return static_cast<int>(time.size()); }
-  int column(const std::string& label) const;  ///< -1 if absent
-};
 
 /// OpenSim storage format, version 1 (tab separated, "endheader").
 void writeStorageFile(const std::string& path, const TimeSeriesTable& table);

@@ -49,8 +49,10 @@ struct Body {
 
 class Model {
 public:
-  /// Reads the file (a predgait model file, or an OpenSim .osim model, see
-  /// readModelFile) and builds the model; throws InputError on bad input.
+  /// Reads a predgait model file (URDF, parseModelFile) and builds the
+  /// model; throws InputError on bad input. OpenSim models are read by
+  /// run::readModelFile (predgait/run/model_file.hpp), which chooses the
+  /// reader, or importOsimFile: Model(run::readModelFile(path)).
   static Model fromFile(const std::string& path);
   /// Builds the model from a validated specification; throws InputError
   /// where the specification cannot be turned into a model (e.g. a mirror

@@ -23,17 +23,4 @@ ModelSpec parseModelFile(const std::string& path);
 /// stored as ModelSpec::file.
 ModelSpec parseModelString(const std::string& xml, const std::string& fileNameForMessages);
 
-/// Reads a model file in any format predgait reads: a file whose extension
-/// has a registered reader (".osim": the OpenSim importer with default
-/// options) goes to that reader, any other to parseModelFile.
-ModelSpec readModelFile(const std::string& path);
-
-/// A reader of another model format, e.g. predgait::importOsimFile.
-using ModelFileReader = ModelSpec (*)(const std::string& path);
-
-/// Makes readModelFile (and so Model::fromFile) hand files ending in
-/// `extension` (e.g. ".osim", compared without case) to `reader`. Readers
-/// register themselves when the library loads; returns true.
-bool registerModelFileReader(const std::string& extension, ModelFileReader reader);
-
 }  // namespace predgait

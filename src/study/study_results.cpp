@@ -9,12 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "predgait/core/atomic_file.hpp"
-#include "predgait/gait/study_runner.hpp"
+#include "predgait/study/study_runner.hpp"
 #include "predgait/io/svg_plot.hpp"
 
 using nlohmann::json;
 
-namespace predgait::gait {
+namespace predgait::study {
+
 
 namespace {
 
@@ -222,4 +223,4 @@ std::string writeStudyResults(const Study& study, const std::string& dir,
   return said.str();
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

@@ -13,7 +13,7 @@
 
 #include "predgait/core/file_lock.hpp"
 
-namespace predgait::gait {
+namespace predgait::run {
 
 struct ResultsFolderOptions {
   /// Replace a converged result even with a non-converged one. Without it a
@@ -56,4 +56,4 @@ private:
   bool committed_ = false;
 };
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

@@ -9,7 +9,7 @@
 
 #include "predgait/model/model_edits.hpp"
 
-namespace predgait::gait {
+namespace predgait::run {
 
 struct ModelVariant {
   std::string name;
@@ -23,4 +23,4 @@ struct ModelVariant {
 /// edits are checked against a model only when applied.
 ModelVariant readModelVariantFile(const std::string& path);
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

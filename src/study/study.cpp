@@ -1,4 +1,4 @@
-#include "predgait/gait/study.hpp"
+#include "predgait/study/study.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,13 +11,17 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/gait/gait_study.hpp"
-#include "strict_json.hpp"
+#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
+#include "predgait/core/strict_json.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace predgait::gait {
+namespace predgait::study {
+
+using namespace gait;
+using namespace run;
 
 namespace {
 
@@ -342,7 +346,7 @@ Study readStudyText(const std::string& text, const std::string& source, const st
   for (const StudyRun& run : check) {
     if (s.kind != StudyKind::Bisection && !names.insert(run.name).second)
       fail(source, "", "two runs are named " + run.name);
-    readGaitStudyText(composeRunProblem(s, run, ""), source + " (run " + run.name + ")", folder);
+    readProblemText(composeRunProblem(s, run, ""), source + " (run " + run.name + ")", folder);
   }
 
   json canonical = j;
@@ -450,4 +454,4 @@ StudyChainState chainState(const Study& s, int chain, const std::vector<StudySte
   return st;
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "predgait/gait/study.hpp"
+#include "predgait/study/study.hpp"
 
-namespace predgait::gait {
+namespace predgait::study {
 
 struct StudyRunnerOptions {
   int jobs = 1;                ///< worker processes at once
@@ -60,4 +60,4 @@ std::string writeStudyReport(const Study& study, const std::string& dir,
 /// Reads DIR/study.json (a study folder's own copy of its study).
 Study readStudyFolder(const std::string& dir);
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

@@ -11,25 +11,25 @@
 
 #include "predgait/gait/gait_problem.hpp"
 #include "predgait/gait/gait_solution.hpp"
-#include "predgait/gait/results_folder.hpp"
+#include "predgait/run/results_folder.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/model/model_edits.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
 
-namespace predgait::gait {
+namespace predgait::run {
 
 /// A results folder's solver state (the final point and multipliers,
 /// solver/solver_state.hpp), read back by "warm_start": "multipliers".
 inline constexpr const char* kSolverStateFileName = "solver_state.bin";
 
-struct GaitStudy {
+struct GaitRun {
   std::string modelFile;  ///< a path, or a shipped model's relative path
   /// Applied in order to the model before it is built (docs/model-edits.md);
   /// coordinates they lock get those bounds in the problem.
   std::vector<ModelEdit> modelEdits;
   std::string modelVariant;  ///< the name of the variant the edits came from, for the log ("" none)
-  GaitProblemSettings problem;
+  gait::GaitProblemSettings problem;
   ocp::SchemeKind scheme = ocp::SchemeKind::Radau3;
   int meshIntervals = 50;
   /// Mesh continuation: coarser meshes (interval counts, each ≥ 2 and below
@@ -74,35 +74,23 @@ struct GaitStudy {
   bool leftRightDifferencesAreErrors = false;
 };
 
-/// Reads a problem file (JSON); relative paths in it are relative to the
-/// file's folder (shipped model names are found too). Throws InputError
-/// naming the file and the key on bad content, before any solving.
-GaitStudy readGaitStudyFile(const std::string& path);
-/// The same for a problem's text: errors name `source`, relative paths are
-/// relative to `folder` (a study's runs, composed in memory: study_file.hpp).
-GaitStudy readGaitStudyText(const std::string& text, const std::string& source, const std::string& folder);
-/// The problem's text with its relative paths (model, initial_guess) made
-/// absolute against `folder`, so it means the same written anywhere. Errors
-/// (broken JSON, duplicate keys) name `source`.
-std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder);
-
 /// The MTU-geometry fit settings of a study: study.geometry, its ranges
 /// completed with the problem's coordinate bounds (the model's range where
 /// neither gives one). Throws on a range for an unknown coordinate.
-geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitStudy& study);
+geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitRun& study);
 
 /// A study's model, geometry, problem and transcription, built and checked.
-class GaitStudySetup {
+class GaitRunSetup {
 public:
-  explicit GaitStudySetup(const GaitStudy& study, std::ostream* log = nullptr);
+  explicit GaitRunSetup(const GaitRun& study, std::ostream* log = nullptr);
   const Model& model() const { return *model_; }
-  const GaitProblem& problem() const { return *problem_; }
+  const gait::GaitProblem& problem() const { return *problem_; }
   ocp::Transcription& transcription() { return *transcription_; }
 
 private:
   std::unique_ptr<Model> model_;
   geometry::MuscleGeometrySet geometry_;
-  std::unique_ptr<GaitProblem> problem_;
+  std::unique_ptr<gait::GaitProblem> problem_;
   std::unique_ptr<ocp::Transcription> transcription_;
 };
 
@@ -114,10 +102,10 @@ private:
 /// in summary.json; beside a converged result (and without
 /// `results.overwrite`) it goes to outFolder.unconverged instead. The folder
 /// the results ended in is GaitSolution::resultsFolder. Progress goes to `log`.
-GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log,
+gait::GaitSolution solveGaitRun(const GaitRun& study, const std::string& outFolder, std::ostream& log,
                           const ResultsFolderOptions& results = {});
 
 /// The derivative checker on the study's full gait NLP at its initial guess.
-solver::DerivativeCheckReport checkGaitStudyDerivatives(const GaitStudy& study, std::ostream& log);
+solver::DerivativeCheckReport checkGaitRunDerivatives(const GaitRun& study, std::ostream& log);
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

@@ -5,11 +5,12 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/text_numbers.hpp"
-#include "predgait/gait/model_variant.hpp"
+#include "predgait/run/model_variant.hpp"
 
 using nlohmann::json;
 
-namespace predgait::gait {
+namespace predgait::run {
+
 
 namespace {
 
@@ -372,4 +373,4 @@ ModelVariant readModelVariantFile(const std::string& path) {
   return v;
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

@@ -5,15 +5,15 @@
 // 1 did not converge or failed, 2 bad usage.
 #include <string>
 
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/gait_run.hpp"
 
-namespace predgait::gait {
+namespace predgait::examples {
 
-struct StudyCommand {
+struct ExampleCommand {
   std::string program;      ///< the binary's name, for --help and errors
   std::string description;  ///< one paragraph for --help
   std::string defaultOut;   ///< output folder unless --out is given
-  GaitStudy study;          ///< defaults the options override
+  run::GaitRun study;          ///< defaults the options override
   /// A shipped problem file (e.g. "coelophysis/coelophysis_run.json"): its
   /// study replaces `study` before the options apply. Empty: `study` as set.
   std::string problemFile;
@@ -27,7 +27,7 @@ struct StudyCommand {
 /// --muscle-model hill|simple, --guess FILE, --threads N, --max-iter N,
 /// --tol X, --ipopt NAME=VALUE (repeatable), --variant NAME (with a
 /// variantFolder), --quiet, --help.
-int runStudyCommand(StudyCommand command, int argc, char** argv);
+int runExampleCommand(ExampleCommand command, int argc, char** argv);
 
 /// The maximum-speed search of Bishop et al. 2021 as a study ladder
 /// (docs/studies.md): from a start speed the target speed rises by a step
@@ -50,7 +50,7 @@ struct SpeedLadderCommand {
   /// (`{"mtp_motor_share_midstance": {">": 0.5}}`); empty: none.
   std::string stopIfJson;
   std::string stopDescription;  ///< what the rules mean, for --help
-  std::string variantFolder;    ///< as StudyCommand's: offers --variant NAME
+  std::string variantFolder;    ///< as ExampleCommand's: offers --variant NAME
 };
 
 /// Options: --out DIR, --start V (or --speed V), --step V, --limit V,
@@ -70,4 +70,4 @@ double parseNumber(const std::string& option, const std::string& text);
 /// The same for a whole number within int's range.
 int parseWholeNumber(const std::string& option, const std::string& text);
 
-}  // namespace predgait::gait
+}  // namespace predgait::examples

@@ -1,13 +1,11 @@
-#include "predgait/gait/gait_study.hpp"
+#include "predgait/run/problem_file.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <limits>
 #include <map>
-#include <optional>
 #include <set>
 #include <sstream>
 
@@ -15,94 +13,29 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/core/text_numbers.hpp"
+#include "predgait/core/strict_json.hpp"
 #include "predgait/core/thread_pool.hpp"
-#include "predgait/gait/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
-#include "predgait/gait/model_variant.hpp"
-#include "model_edit_reader.hpp"
-#include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model_locator.hpp"
-#include "predgait/model/model_parser.hpp"
-#include "predgait/solver/ipopt_solver.hpp"
-#include "predgait/solver/restart.hpp"
-#include "predgait/solver/solver_state.hpp"
-#include "strict_json.hpp"
+#include "predgait/run/model_variant.hpp"
+#include "model_edit_reader.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace predgait::gait {
+namespace predgait::run {
+
+using namespace gait;
 
 namespace {
 
 // Reading one problem file, with errors that name the file and the key.
-class StudyReader {
+class ProblemReader {
 public:
   // `file` names the input in errors; relative paths are relative to `folder`.
-  StudyReader(std::string file, const std::string& text, std::string folder)
+  ProblemReader(std::string file, const std::string& text, std::string folder)
       : file_(std::move(file)), text_(text), folder_(std::move(folder)) {
-    // Where the parser is, as a key path ("mesh.intervals", "ipopt.tol",
-    // "midline_goals[1].weight"), kept by the parser callback so that errors
-    // the parser raises without a position (a number overflowing a double)
-    // and duplicate keys (which nlohmann would silently let the last win) are
-    // reported with the key.
-    struct Frame {
-      bool array = false;
-      int index = 0;
-      std::string key;
-      std::set<std::string> keys;
-    };
-    std::vector<Frame> frames;
-    auto where = [&frames] {
-      std::string p;
-      for (const Frame& f : frames) {
-        if (f.array) p += "[" + std::to_string(f.index) + "]";
-        else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
-      }
-      return p;
-    };
-    auto completed = [&frames] {
-      if (!frames.empty() && frames.back().array) ++frames.back().index;
-    };
-    struct Duplicate {
-      std::string path;
-    };
-    const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
-      switch (event) {
-        case json::parse_event_t::object_start: frames.push_back({false, 0, "", {}}); break;
-        case json::parse_event_t::array_start: frames.push_back({true, 0, "", {}}); break;
-        case json::parse_event_t::key: {
-          Frame& f = frames.back();
-          f.key = parsed.get<std::string>();
-          if (!f.keys.insert(f.key).second) throw Duplicate{where()};
-          break;
-        }
-        case json::parse_event_t::object_end:
-        case json::parse_event_t::array_end:
-          frames.pop_back();
-          completed();
-          break;
-        case json::parse_event_t::value: completed(); break;
-      }
-      return true;
-    };
-    try {
-      root_ = json::parse(text, callback);
-    } catch (const Duplicate& d) {
-      fail(d.path, "appears twice in one object (which one was meant?)");
-    } catch (const json::parse_error& e) {
-      // nlohmann reports a byte offset: turn it into a line.
-      const size_t upto = std::min<size_t>(e.byte, text.size());
-      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + upto, '\n'));
-      throw InputError({file_, line}, "problem file", std::string("not valid JSON: ") + e.what());
-    } catch (const json::exception& e) {
-      // Number overflow (1e309): the value of the key being read.
-      const std::string path = where();
-      throw InputError({file_, 0}, path.empty() ? "problem file" : "\"" + path + "\"",
-                       std::string("not a usable value: ") + e.what());
-    }
-    if (!root_.is_object()) fail("", "the problem file must be a JSON object");
+    root_ = parseStrictJson(file_, text);
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
@@ -241,7 +174,7 @@ private:
 // One goal's or constraint's entry of the problem file, for the goal catalog.
 class JsonGoalFields final : public GoalFields {
 public:
-  JsonGoalFields(const StudyReader& r, const json& entry, std::string where)
+  JsonGoalFields(const ProblemReader& r, const json& entry, std::string where)
       : r_(r), entry_(entry), where_(std::move(where)) {
     if (!entry_.is_object()) r_.fail(where_, "must be an object");
   }
@@ -315,19 +248,15 @@ private:
     if (!(bp.weight >= 0.0)) r_.fail(where + ".weight", "must not be negative");
     return bp;
   }
-  const StudyReader& r_;
+  const ProblemReader& r_;
   const json& entry_;
   std::string where_;
 };
 
 }  // namespace
 
-nlohmann::json parseStrictJson(const std::string& file, const std::string& text) {
-  return StudyReader(file, text, "").root();
-}
-
 std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder) {
-  const StudyReader r(source, text, folder);
+  const ProblemReader r(source, text, folder);
   json j = r.root();
   // Only what resolves against the folder changes: a shipped model's name
   // and a ${VARIABLE} path mean the same wherever the problem is written.
@@ -342,12 +271,12 @@ std::string problemWithAbsolutePaths(const std::string& text, const std::string&
   return j.dump(2) + "\n";
 }
 
-GaitStudy readGaitStudyFile(const std::string& path) {
-  return readGaitStudyText(readInputFile(path, "problem file"), path, fs::path(path).parent_path().string());
+GaitRun readProblemFile(const std::string& path) {
+  return readProblemText(readInputFile(path, "problem file"), path, fs::path(path).parent_path().string());
 }
 
-GaitStudy readGaitStudyText(const std::string& text, const std::string& source, const std::string& folder) {
-  const StudyReader r(source, text, folder);
+GaitRun readProblemText(const std::string& text, const std::string& source, const std::string& folder) {
+  const ProblemReader r(source, text, folder);
   const json& j = r.root();
   r.allowOnly(j, "",
               {"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
@@ -355,7 +284,7 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
                "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "restarts", "restart_on_stall", "threads",
                "progress_interval",
                "ipopt", "geometry", "model_variant", "model_edits", "hip_height", "left_right_differences", "comment"});
-  GaitStudy s;
+  GaitRun s;
   if (!j.contains("model")) r.fail("model", "missing: the model file to simulate");
   s.modelFile = r.resolve(r.text(j, "model", "model", ""), true, "model");
   // The variant's edits first, then the file's own (docs/model-edits.md).
@@ -514,258 +443,4 @@ GaitStudy readGaitStudyText(const std::string& text, const std::string& source, 
   return s;
 }
 
-geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitStudy& study) {
-  geometry::MuscleGeometrySettings settings = study.geometry;
-  for (const auto& [name, b] : study.problem.coordinateBounds)
-    if (model.findCoordinate(name) >= 0) settings.coordinateRanges.emplace(name, std::make_pair(b.lower, b.upper));
-  for (const auto& [name, range] : settings.coordinateRanges)
-    if (model.findCoordinate(name) < 0)
-      throw Error("gait study: geometry range given for unknown coordinate \"" + name + "\"");
-  return settings;
-}
-
-namespace {
-// The symmetry constraint assumes the sides are mirror images: say where not.
-void checkLeftRight(const Model& model, const GaitStudy& study, std::ostream* log) {
-  const std::vector<std::string> differences = mirrorDifferences(model);
-  if (differences.empty()) return;
-  if (study.leftRightDifferencesAreErrors) {
-    std::string all;
-    for (const std::string& d : differences) all += "\n  " + d;
-    throw Error("gait study: model " + model.name() + " is not left-right symmetric, and the half cycle mirrors one "
-                "side onto the other (left_right_differences \"error\"):" + all);
-  }
-  if (!log) return;
-  *log << "predgait: warning: model " << model.name() << " has " << differences.size()
-       << " left-right differences; the half-cycle symmetry assumes mirror images (left_right_differences "
-          "\"error\" refuses them):\n";
-  for (const std::string& d : differences) *log << "predgait: warning:   " << d << "\n";
-}
-}  // namespace
-
-GaitStudySetup::GaitStudySetup(const GaitStudy& study, std::ostream* log) {
-  if (!(study.problem.targetSpeed > 0.0)) throw Error("gait study: the target speed must be positive");
-  if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
-  ModelSpec spec = readModelFile(findModelFile(study.modelFile));
-  GaitProblemSettings settings = study.problem;
-  // Locked coordinates are bounds of the problem, overriding its own.
-  for (const auto& [name, band] : applyModelEdits(spec, study.modelEdits).coordinateBounds)
-    settings.coordinateBounds[name] = ocp::Bounds(band.lower, band.upper);
-  model_ = std::make_unique<Model>(std::move(spec));
-  if (log)
-    for (const std::string& w : model_->spec().warnings) *log << "predgait: warning: " << w << "\n";
-  checkLeftRight(*model_, study, log);
-  const geometry::MuscleGeometrySettings fitSettings = geometryFitSettings(*model_, study);
-  geometry_ = geometry::loadOrFitMuscleGeometry(*model_, fitSettings);
-  if (log) {
-    *log << "predgait: model " << model_->name() << " (" << model_->numCoordinates() << " coordinates, "
-         << model_->spec().muscles.size() << " MTUs, " << model_->spec().contacts.size() << " contacts), MTU geometry "
-         << (geometry_.fromCache ? "from " + geometry_.cacheFile : std::string("fitted")) << "\n";
-    if (!fitSettings.coordinateRanges.empty())
-      *log << "predgait: MTU geometry fitted over the problem's bounds of " << fitSettings.coordinateRanges.size()
-           << " coordinates (geometry.ranges, else coordinate_bounds), the model's ranges elsewhere\n";
-    for (const geometry::MuscleGeometry& g : geometry_.muscles)
-      if (!g.fit.converged)
-        *log << "predgait: warning: the polynomial of " << g.name << " missed the fit thresholds: " << g.fit.message
-             << "\n";
-    if (!study.modelVariant.empty()) *log << "predgait: model variant " << study.modelVariant << "\n";
-    for (const AppliedEditSpec& e : model_->spec().appliedEdits) *log << "predgait: model edit: " << e.description << "\n";
-  }
-  problem_ = std::make_unique<GaitProblem>(*model_, geometry_, settings);
-  if (log)
-    for (const std::string& d : problem_->derivedDefaults()) *log << "predgait: derived " << d << "\n";
-  ocp::TranscriptionOptions options;
-  options.scheme = study.scheme;
-  options.intervals = study.meshIntervals;
-  options.threads = study.threads;
-  transcription_ = std::make_unique<ocp::Transcription>(*problem_, options);
-  if (study.initialGuess.empty()) {
-    transcription_->setInitialGuess(problem_->coldStart());
-  } else {
-    std::ostringstream quiet;
-    ocp::Trajectory guess = readGaitGuess(study.initialGuess, *problem_, log ? *log : quiet, study.guessMayHaveExtraColumns);
-    transcription_->setInitialGuess(guess);
-  }
-}
-
-namespace {
-
-// A warm start with multipliers sits close to its bounds and to the
-// solution already: measured in docs/performance.md ("Warm starts in a
-// ladder"), these settings cut a ladder step's iterations 1.7-5.3x, where
-// Ipopt's own warm-start pushes (1e-3) and μ made it dearer than the point
-// alone. The problem's "ipopt" options override them.
-const std::vector<std::pair<std::string, std::string>> kMultiplierWarmStartOptions = {
-    {"warm_start_bound_push", "1e-6"}, {"warm_start_mult_bound_push", "1e-6"}, {"mu_init", "1e-4"}};
-
-solver::IpoptSolver solverFor(const GaitStudy& study, std::ostream& log, bool withMultipliers = false) {
-  solver::IpoptSolver ipopt;
-  if (withMultipliers)
-    for (const auto& [name, value] : kMultiplierWarmStartOptions) ipopt.setOption(name, value);
-  for (const auto& [name, value] : study.ipoptOptions) ipopt.setOption(name, value);
-  ipopt.setProgressInterval(study.progressInterval);
-  ipopt.setProgressStream(&log);
-  return ipopt;
-}
-
-// The coarse meshes of a continuation, each solved from the one before;
-// returns the last one's solution (the fine mesh's guess).
-ocp::Trajectory solveContinuation(const GaitStudy& study, std::vector<SolveSummary::Stage>& stages,
-                                  std::ostream& log) {
-  ocp::Trajectory previous;
-  bool havePrevious = false;
-  for (const int n : study.meshContinuation) {
-    if (n < 2 || n >= study.meshIntervals)
-      throw Error("gait study: a continuation mesh needs at least 2 and fewer than " +
-                  std::to_string(study.meshIntervals) + " intervals, not " + std::to_string(n));
-    GaitStudy coarse = study;
-    coarse.meshIntervals = n;
-    coarse.meshContinuation.clear();
-    if (havePrevious) coarse.initialGuess.clear();  // replaced by the previous stage's solution below
-    GaitStudySetup setup(coarse);
-    if (havePrevious) setup.transcription().setInitialGuess(previous);
-    log << "predgait: mesh continuation, " << n << " intervals first\n";
-    const solver::SolveResult r = solverFor(coarse, log).solve(setup.transcription());
-    if (!r.error.empty()) throw Error("gait study: the " + std::to_string(n) + "-interval continuation solve stopped: " + r.error);
-    // Ctrl-C or a callback's stop means the whole study, not just this stage.
-    if (r.interrupted) throw Error("gait study: stopped during the " + std::to_string(n) + "-interval continuation solve");
-    if (!r.converged)
-      log << "predgait: warning: the " << n << "-interval continuation solve did not converge (" << r.statusText
-          << "); its last iterate is the next guess\n";
-    stages.push_back({n, r.iterations, r.converged, r.objective, r.wallSeconds});
-    previous = setup.transcription().unpack(r.x);
-    havePrevious = true;
-  }
-  return previous;
-}
-
-// The multipliers of the earlier solve whose half_cycle.sto is the guess,
-// where asked for and usable; the point is the guess as interpolated onto
-// this problem (a new speed rescales it).
-std::optional<solver::SolveResult> multiplierWarmStart(const GaitStudy& study, const ocp::Transcription& nlp,
-                                                       std::ostream& log) {
-  if (!study.warmStartMultipliers || study.initialGuess.empty()) return std::nullopt;
-  const std::string path = (fs::path(study.initialGuess).parent_path() / kSolverStateFileName).string();
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    log << "predgait: warning: warm_start \"multipliers\": there is no " << path
-        << " beside the guess; starting from its point only\n";
-    return std::nullopt;
-  }
-  try {
-    Eigen::VectorXd x(nlp.numVariables());
-    nlp.initialGuess(x.data());
-    solver::SolveResult warm = solver::warmStartFrom(nlp, solver::readSolverState(path), x, path);
-    log << "predgait: warm start from the point and multipliers of " << path << "\n";
-    return warm;
-  } catch (const Error& e) {
-    log << "predgait: warning: warm_start \"multipliers\": " << e.what() << "; starting from the guess's point only\n";
-    return std::nullopt;
-  }
-}
-
-}  // namespace
-
-GaitSolution runGaitStudy(const GaitStudy& study, const std::string& outFolder, std::ostream& log,
-                          const ResultsFolderOptions& results) {
-  // First of all: a solve of hours must not be thrown away because --out
-  // turns out unusable or busy at the end.
-  ResultsFolder folder(outFolder, results);
-  solverFor(study, log).checkOptions();  // before the model is loaded and its muscles fitted
-  std::vector<SolveSummary::Stage> stages;
-  ocp::Trajectory coarse;
-  if (!study.meshContinuation.empty()) coarse = solveContinuation(study, stages, log);
-  GaitStudy fine = study;
-  if (!stages.empty()) fine.initialGuess.clear();  // the coarse solution is the guess
-  GaitStudySetup setup(fine, &log);
-  ocp::Transcription& nlp = setup.transcription();
-  if (!stages.empty()) nlp.setInitialGuess(coarse);
-  log << "predgait: " << study.meshIntervals << " mesh intervals (" << ocp::toString(study.scheme) << "), "
-      << nlp.numVariables() << " variables, " << nlp.numConstraints() << " constraints, "
-      << nlp.numJacobianNonzeros() << " Jacobian nonzeros; target speed " << study.problem.targetSpeed << " m/s\n";
-  const std::optional<solver::SolveResult> warm = multiplierWarmStart(study, nlp, log);
-  // One solve, watched for a stall where asked (a fresh detector each
-  // time); `from`: its warm start.
-  bool stalled = false;
-  auto solveOnce = [&](const solver::SolveResult* from) {
-    solver::IpoptSolver ipopt = solverFor(study, log, from != nullptr);
-    stalled = false;
-    std::optional<solver::StallDetector> stall;
-    if (study.stallIterations > 0) {
-      stall.emplace(study.stallIterations, study.stallRelativeChange);
-      ipopt.setIterationCallback([&](const solver::IterationInfo& info) { return !(stalled = stall->observe(info)); });
-    }
-    return from ? ipopt.solveWarm(nlp, *from) : ipopt.solve(nlp);
-  };
-  solver::SolveResult result = solveOnce(warm ? &*warm : nullptr);
-  std::vector<SolveSummary::Restart> restarts;
-  while (static_cast<int>(restarts.size()) < study.restarts && solver::worthRestarting(result, nlp, stalled)) {
-    const std::string why = stalled ? "stalled" : result.statusText;
-    restarts.push_back({result.iterations, why});
-    log << "predgait: " << (stalled ? "stalled (objective within " + text::shortNumber(study.stallRelativeChange) +
-                                          " relative over " + std::to_string(study.stallIterations) + " feasible iterations)"
-                                    : why)
-        << " after " << result.iterations << " iterations; restarting from the last iterate and its multipliers (restart "
-        << restarts.size() << " of at most " << study.restarts << ")\n";
-    result = solver::continuedFrom(result, solveOnce(&result));
-  }
-  // A stall with no restart left ends the solve; it was not the user's stop.
-  if (stalled) {
-    result.interrupted = false;
-    result.statusText = "Stalled";
-    log << "predgait: stalled, and no restart left\n";
-  }
-  // Refused before the first iteration: there is no iterate worth writing.
-  if (result.status == solver::IpoptStatus::InvalidOption) throw Error(result.error);
-  if (!result.error.empty()) log << "predgait: the solve stopped on an error: " << result.error << "\n";
-
-  std::optional<solver::SolverState> state;
-  if (solver::holdsMultipliersOf(result, nlp)) state = solver::solverStateOf(nlp, result);
-  SolveSummary summary;
-  summary.status = result.statusText;
-  summary.converged = result.converged;
-  summary.interrupted = result.interrupted;
-  summary.iterations = result.iterations;
-  summary.objective = result.objective;
-  summary.solveSeconds = result.wallSeconds;
-  summary.evaluationSeconds = result.evaluationSeconds;
-  summary.ipoptSeconds = result.ipoptSeconds;
-  summary.meshIntervals = study.meshIntervals;
-  summary.scheme = ocp::toString(study.scheme);
-  summary.variables = nlp.numVariables();
-  summary.constraints = nlp.numConstraints();
-  summary.jacobianNonzeros = nlp.numJacobianNonzeros();
-  summary.continuation = stages;
-  summary.restarts = restarts;
-  if (!result.converged && state) {
-    for (const solver::DualResidual& d : solver::largestDualResiduals(nlp, *state, 10))
-      summary.largestDualResiduals.push_back({nlp.variableName(d.variable), d.value});
-    log << "predgait: largest stationarity residuals (grad f + J^T lambda - z_L + z_U) at the last iterate:\n";
-    for (const auto& [name, value] : summary.largestDualResiduals) log << "  " << value << "  " << name << "\n";
-  }
-  const ocp::Trajectory half = nlp.unpack(result.x);
-  const Eigen::VectorXd integrals = nlp.integrals(result.x.data());
-  GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);
-  // The multipliers too, for a later warm start (a solve that stopped
-  // before Ipopt reported any has none to keep).
-  if (state) solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, *state);
-  writeGaitSolution(solution, setup.problem(), folder.staging());
-  solution.resultsFolder = folder.commit(summary.converged);
-  if (solution.resultsFolder != folder.destination())
-    log << "predgait: " << folder.destination() << " holds a converged result, kept; this non-converged one is in "
-        << solution.resultsFolder << " (--overwrite replaces)\n";
-  log << "predgait: " << (summary.converged ? "converged" : "did NOT converge") << " (" << summary.status << ") after "
-      << summary.iterations << " iterations in " << summary.solveSeconds << " s; results in " << solution.resultsFolder
-      << "\n";
-  return solution;
-}
-
-solver::DerivativeCheckReport checkGaitStudyDerivatives(const GaitStudy& study, std::ostream& log) {
-  GaitStudySetup setup(study, &log);
-  ocp::Transcription& nlp = setup.transcription();
-  log << "predgait: checking " << nlp.numJacobianNonzeros() << " Jacobian entries and " << nlp.numVariables()
-      << " gradient entries against central differences\n";
-  return solver::checkDerivatives(nlp);
-}
-
-}  // namespace predgait::gait
+}  // namespace predgait::run

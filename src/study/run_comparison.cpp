@@ -1,4 +1,4 @@
-#include "predgait/gait/run_comparison.hpp"
+#include "predgait/study/run_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,8 @@
 #include "predgait/core/error.hpp"
 #include "predgait/io/svg_plot.hpp"
 
-namespace predgait::gait {
+namespace predgait::study {
+
 
 namespace {
 
@@ -507,4 +508,4 @@ void writeRunComparisonReport(const RunComparisonReport& report,
   writeRunComparisonReport(cmp, results, report.settings, folder, report.basename, report.title, report.highlight);
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

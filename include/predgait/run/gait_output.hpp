@@ -11,7 +11,7 @@
 #include "predgait/gait/gait_solution.hpp"
 #include "predgait/ocp/trajectory.hpp"
 
-namespace predgait::gait {
+namespace predgait::run {
 
 /// Writes every output into `folder` (created if missing):
 ///   summary.json, coordinates.mot, speeds.sto, accelerations.sto,
@@ -19,13 +19,13 @@ namespace predgait::gait {
 ///   center_of_mass.sto, angular_momentum.sto, half_cycle.sto (warm start),
 ///   csv/<table>.csv, and plots grf.svg, joint_angles.svg, activations.svg,
 ///   com_energy.svg, angular_momentum.svg, the model as solved (model.urdf)
-///   and the 3D viewer page view.html (view/view_page.hpp). (runGaitStudy calls this on a
+///   and the 3D viewer page view.html (view/view_page.hpp). (solveGaitRun calls this on a
 ///   staging folder and swaps it into place whole, adding .predgait-results:
 ///   results_folder.hpp.)
-void writeGaitSolution(const GaitSolution& solution, const GaitProblem& problem, const std::string& folder);
+void writeGaitSolution(const gait::GaitSolution& solution, const gait::GaitProblem& problem, const std::string& folder);
 
 /// The summary.json content (keys documented in docs/gait-problem.md).
-std::string gaitSummaryJson(const GaitSolution& solution, const GaitProblem& problem);
+std::string gaitSummaryJson(const gait::GaitSolution& solution, const gait::GaitProblem& problem);
 
 /// Reads a half_cycle.sto written by writeGaitSolution (or any .sto whose
 /// columns are named like the problem's states and controls) as a
@@ -41,7 +41,7 @@ ocp::Trajectory readHalfCycle(const std::string& path);
 /// (coordinates.mot, speeds.sto, ...) contributes its first half cycle.
 /// With `extraColumnsAllowed`, columns naming no state or control of the
 /// problem are left out with a warning on `log` instead of refused.
-ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log,
+ocp::Trajectory readGaitGuess(const std::string& path, const gait::GaitProblem& problem, std::ostream& log,
                               bool extraColumnsAllowed = false);
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

@@ -21,7 +21,7 @@
 
 #include "predgait/io/time_series.hpp"
 
-namespace predgait::gait {
+namespace predgait::study {
 
 /// What a results folder holds that the comparisons read.
 struct RunResults {
@@ -135,4 +135,4 @@ RunComparisonReport parseRunComparisonReport(const std::string& jsonText, const 
 void writeRunComparisonReport(const RunComparisonReport& report,
                               const std::vector<std::pair<std::string, std::string>>& runs, const std::string& folder);
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

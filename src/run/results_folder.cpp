@@ -1,4 +1,4 @@
-#include "predgait/gait/results_folder.hpp"
+#include "predgait/run/results_folder.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -16,7 +16,8 @@
 
 namespace fs = std::filesystem;
 
-namespace predgait::gait {
+namespace predgait::run {
+
 
 namespace {
 
@@ -205,4 +206,4 @@ std::string ResultsFolder::swapIntoPlace(bool converged) {
   return target;
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

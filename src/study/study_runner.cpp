@@ -1,4 +1,4 @@
-#include "predgait/gait/study_runner.hpp"
+#include "predgait/study/study_runner.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -26,7 +26,8 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace predgait::gait {
+namespace predgait::study {
+
 
 namespace {
 
@@ -371,4 +372,4 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
   return failed ? 1 : 0;
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

@@ -8,7 +8,7 @@
 
 #include "predgait/model/model_edits.hpp"
 
-namespace predgait::gait {
+namespace predgait::run {
 
 /// The edits of the list `list`, the value of the top-level key `key` of the
 /// JSON text `text` read from `file`; each edit's SourceLocation is the line
@@ -16,4 +16,4 @@ namespace predgait::gait {
 std::vector<ModelEdit> readModelEditList(const nlohmann::json& list, const std::string& file, const std::string& text,
                                          const std::string& key);
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

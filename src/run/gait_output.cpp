@@ -1,4 +1,4 @@
-#include "predgait/gait/gait_output.hpp"
+#include "predgait/run/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
 
 #include <algorithm>
@@ -18,7 +18,9 @@
 
 namespace fs = std::filesystem;
 
-namespace predgait::gait {
+namespace predgait::run {
+
+using namespace gait;
 
 namespace {
 
@@ -400,4 +402,4 @@ ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& proble
   return out;
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::run

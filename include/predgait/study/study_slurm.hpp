@@ -8,9 +8,9 @@
 #include <iosfwd>
 #include <string>
 
-#include "predgait/gait/study.hpp"
+#include "predgait/study/study.hpp"
 
-namespace predgait::gait {
+namespace predgait::study {
 
 struct SlurmOptions {
   std::string partition;  ///< empty: the cluster's default
@@ -38,4 +38,4 @@ int reportStudyStatus(const std::string& dir, std::ostream& out);
 /// complete, else 1 (the tables then hold what has finished).
 int collectStudy(const std::string& dir, std::ostream& out);
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

@@ -1,4 +1,4 @@
-#include "predgait_support/study_command.hpp"
+#include "predgait_support/example_command.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,28 +14,32 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/thread_pool.hpp"
-#include "predgait/gait/model_variant.hpp"
-#include "predgait/gait/study.hpp"
-#include "predgait/gait/study_runner.hpp"
+#include "predgait/run/model_variant.hpp"
+#include "predgait/study/study.hpp"
+#include "predgait/study/study_runner.hpp"
 #include "predgait/model/model_locator.hpp"
 
-namespace predgait::gait {
+namespace predgait::examples {
+
+using namespace predgait::gait;
+using namespace predgait::run;
+using namespace predgait::study;
 
 namespace {
 
 // A model-variant file's edits go first, before the problem's own (the
 // problem file's order, docs/model-edits.md).
-void applyModelVariant(GaitStudy& study, const std::string& file) {
+void applyModelVariant(GaitRun& study, const std::string& file) {
   ModelVariant v = readModelVariantFile(file);
   study.modelEdits.insert(study.modelEdits.begin(), v.edits.begin(), v.edits.end());
   study.modelVariant = v.name;
 }
 
 // The study of a shipped problem file, if the command names one.
-bool loadProblemFile(const std::string& program, const std::string& problemFile, GaitStudy& study) {
+bool loadProblemFile(const std::string& program, const std::string& problemFile, GaitRun& study) {
   if (problemFile.empty()) return true;
   try {
-    study = readGaitStudyFile(findModelFile(problemFile));
+    study = readProblemFile(findModelFile(problemFile));
     return true;
   } catch (const Error& e) {
     std::cerr << program << ": " << e.what() << "\n";
@@ -59,7 +63,7 @@ std::string variantNames(const std::string& folder) {
   return out;
 }
 
-std::string usage(const StudyCommand& c) {
+std::string usage(const ExampleCommand& c) {
   std::ostringstream os;
   os << "usage: " << c.program << " [options]\n\n" << c.description << "\n\noptions:\n"
      << "  --out DIR               output folder (default " << c.defaultOut << ")\n"
@@ -104,14 +108,14 @@ bool forEachOption(int argc, char** argv, const std::string& help,
   return true;
 }
 
-void checkCommonOptions(const GaitStudy& study) {
+void checkCommonOptions(const GaitRun& study) {
   if (study.meshIntervals < 2) throw Error("--intervals: a mesh needs at least 2 intervals");
   if (study.threads < 0 || study.threads > ThreadPool::kMaxThreads)
     throw Error("--threads: 0 (one per core) to " + std::to_string(ThreadPool::kMaxThreads));
 }
 
 // The options every study command shares; true if `a` is one of them.
-bool commonOption(const std::string& a, const std::function<std::string()>& value, GaitStudy& study,
+bool commonOption(const std::string& a, const std::function<std::string()>& value, GaitRun& study,
                   const std::string& variantFolder) {
   if (a == "--intervals") study.meshIntervals = parseWholeNumber(a, value());
   else if (a == "--threads") study.threads = parseWholeNumber(a, value());
@@ -145,7 +149,7 @@ int parseWholeNumber(const std::string& option, const std::string& text) {
   return static_cast<int>(v);
 }
 
-int runStudyCommand(StudyCommand c, int argc, char** argv) {
+int runExampleCommand(ExampleCommand c, int argc, char** argv) {
   if (!loadProblemFile(c.program, c.problemFile, c.study)) return 1;
   std::string out = c.defaultOut;
   ResultsFolderOptions results;
@@ -194,7 +198,7 @@ int runStudyCommand(StudyCommand c, int argc, char** argv) {
     return 2;
   }
   try {
-    const GaitSolution s = runGaitStudy(c.study, out, std::cerr, results);
+    const GaitSolution s = solveGaitRun(c.study, out, std::cerr, results);
     const GaitMetrics& m = s.metrics;
     std::cout << c.program << ": "
               << (s.solve.converged ? "converged" : s.solve.interrupted ? "interrupted" : "did not converge") << " (" << s.solve.status
@@ -307,4 +311,4 @@ int runSpeedLadderCommand(SpeedLadderCommand c, int argc, char** argv) {
   }
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::examples

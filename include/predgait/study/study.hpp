@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "predgait/gait/run_comparison.hpp"
+#include "predgait/study/run_comparison.hpp"
 
-namespace predgait::gait {
+namespace predgait::study {
 
 /// One problem-file key set to a value: `key` is a dotted path into the
 /// problem ("speed", "simple_muscle.passive_stiffness"), `value` JSON text.
@@ -132,4 +132,4 @@ StudyChainState chainState(const Study& study, int chain, const std::vector<Stud
 /// initial guess, if not empty), as problem-file JSON text.
 std::string composeRunProblem(const Study& study, const StudyRun& run, const std::string& warmStartGuess);
 
-}  // namespace predgait::gait
+}  // namespace predgait::study

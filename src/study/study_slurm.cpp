@@ -1,4 +1,4 @@
-#include "predgait/gait/study_slurm.hpp"
+#include "predgait/study/study_slurm.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -10,11 +10,12 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/file_lock.hpp"
-#include "predgait/gait/study_runner.hpp"
+#include "predgait/study/study_runner.hpp"
 
 namespace fs = std::filesystem;
 
-namespace predgait::gait {
+namespace predgait::study {
+
 
 namespace {
 
@@ -157,4 +158,4 @@ int collectStudy(const std::string& dir, std::ostream& out) {
   return complete == study.chainCount() ? 0 : 1;
 }
 
-}  // namespace predgait::gait
+}  // namespace predgait::study
