@@ -9,6 +9,7 @@
 // frame predgait builds (the frame after the joint's last axis) different
 // from OpenSim's body frame, everything fixed in that body is re-expressed
 // in the link frame. Semantics and mappings: docs/opensim-import.md.
+//
 // The importer's sections: osim_import_context.hpp.
 #include "predgait/opensim/osim_importer.hpp"
 
