@@ -1,7 +1,8 @@
 #pragma once
 // The transcription's private state, shared by transcription.cpp (layout,
-// values, first derivatives) and transcription_hessian.cpp (the Hessian of
-// the Lagrangian). Not installed.
+// values, first derivatives), transcription_trajectory.cpp (guesses, pack
+// and unpack) and transcription_hessian.cpp (the Hessian of the
+// Lagrangian). Not installed.
 #include <memory>
 #include <mutex>
 #include <vector>
