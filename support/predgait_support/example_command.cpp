@@ -15,6 +15,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/run/model_variant.hpp"
+#include "predgait/run/problem_file.hpp"
 #include "predgait/study/study.hpp"
 #include "predgait/study/study_runner.hpp"
 #include "predgait/model/model_locator.hpp"

@@ -20,6 +20,7 @@
 #include "predgait_support/reference_data.hpp"
 
 namespace gait = predgait::gait;
+namespace run = predgait::run;
 
 namespace {
 

@@ -24,6 +24,7 @@
 #include "study_file_errors.hpp"
 
 namespace gait = predgait::gait;
+namespace run = predgait::run;
 namespace fs = std::filesystem;
 
 namespace {

@@ -22,6 +22,7 @@
 #include "predgait/multibody/kinematics.hpp"
 
 namespace gait = predgait::gait;
+namespace run = predgait::run;
 
 namespace {
 

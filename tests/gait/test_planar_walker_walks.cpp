@@ -16,6 +16,7 @@
 #include "predgait/run/gait_run.hpp"
 
 namespace gait = predgait::gait;
+namespace run = predgait::run;
 namespace fs = std::filesystem;
 
 namespace {

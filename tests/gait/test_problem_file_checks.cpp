@@ -10,6 +10,7 @@
 
 #include "predgait/core/error.hpp"
 #include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 
 namespace fs = std::filesystem;
 

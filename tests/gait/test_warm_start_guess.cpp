@@ -18,6 +18,7 @@
 #include "predgait/io/time_series.hpp"
 
 namespace gait = predgait::gait;
+namespace run = predgait::run;
 namespace fs = std::filesystem;
 
 namespace {

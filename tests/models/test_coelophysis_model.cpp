@@ -34,7 +34,7 @@ const predgait::Model& coelophysis() {
 }
 
 predgait::Model variant(const std::string& name) {
-  predgait::ModelSpec spec = predgait::readModelFile(shipped("coelophysis/coelophysis.urdf"));
+  predgait::ModelSpec spec = predgait::parseModelFile(shipped("coelophysis/coelophysis.urdf"));
   const auto v = predgait::run::readModelVariantFile(predgait::examples::modelVariantFile("coelophysis/variants", name));
   predgait::applyModelEdits(spec, v.edits);
   return predgait::Model(std::move(spec));
@@ -184,7 +184,7 @@ TEST(CoelophysisModel, VariantErrors) {
     EXPECT_NE(std::string(e.what()).find("distal-tail-joints"), std::string::npos) << e.what();
   }
   // distal-tail-joints on a model without a tail.
-  predgait::ModelSpec tinamou = predgait::readModelFile(shipped("tinamou/tinamou.urdf"));
+  predgait::ModelSpec tinamou = predgait::parseModelFile(shipped("tinamou/tinamou.urdf"));
   const auto v =
       predgait::run::readModelVariantFile(predgait::examples::modelVariantFile("coelophysis/variants", "distal-tail-joints"));
   try {

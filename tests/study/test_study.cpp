@@ -19,8 +19,6 @@
 
 namespace fs = std::filesystem;
 using namespace predgait;
-using namespace predgait::gait;
-using namespace predgait::run;
 using namespace predgait::study;
 using predgait::testing::CliProcess;
 using predgait::testing::slurp;
