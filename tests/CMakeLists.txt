@@ -36,12 +36,16 @@ endfunction()
 file(GLOB topics LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(topic ${topics})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${topic} AND NOT topic STREQUAL "support"
-     AND NOT topic STREQUAL "data" AND NOT topic STREQUAL "consumer")
+     AND NOT topic STREQUAL "data" AND NOT topic STREQUAL "consumer" AND NOT topic STREQUAL "programs")
     if(NOT PREDGAIT_ONLY OR topic IN_LIST PREDGAIT_ONLY)
       predgait_add_test_folder(${topic})
     endif()
   endif()
 endforeach()
+
+# Smoke tests of every shipped program: the example binaries and the
+# predgait commands README.md shows (tests/programs/CMakeLists.txt).
+add_subdirectory(programs)
 
 # The out-of-tree consumer: install predgait into a scratch prefix, then
 # configure and build tests/consumer against it with find_package(predgait).
