@@ -33,7 +33,8 @@ foreach(command info fit_muscles solve_biped3d_walk solve_moco_2d_walk solve_pre
                 check_derivatives study convert_osim_to_urdf convert_urdf_to_osim view)
   predgait_program_test(predgait_${command} programs 300)
 endforeach()
-predgait_program_test(predgait_study_coelophysis_tail_tests programs_slow 1800 PROCESSORS 2)
+# README's study: all 13 runs of the tail tests on the tiny mesh, two at a time (about 20 s).
+predgait_program_test(predgait_study_coelophysis_tail_tests programs 600 PROCESSORS 2)
 
 # README.md's programs and examples/'s targets each have a test above.
 add_test(NAME programs.every_program_has_a_smoke_test

@@ -87,9 +87,8 @@ def main():
         prefix = "programs.predgait_" + verb.replace("-", "_")
         have = [t for t in programs if t == prefix or t.startswith(prefix + "_")]
         if len(have) < count:
-            problems.append("README.md shows `predgait %s` %d ways, but there %s %d smoke test%s %s[_...]: %s"
-                            % (verb, count, "is" if len(have) == 1 else "are", len(have), "" if len(have) == 1 else "s",
-                               prefix, ", ".join(sorted(have)) or "none"))
+            problems.append("README.md shows `predgait %s` on %d line(s) but has %d smoke test(s) %s[_...]: %s"
+                            % (verb, count, len(have), prefix, ", ".join(sorted(have)) or "none"))
 
     # The problem and study files README runs, and every shipped problem file.
     files = set(re.findall(r"build/predgait (solve|study) examples/\S*?([A-Za-z0-9_]+)\.json", readme))

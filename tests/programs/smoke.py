@@ -97,10 +97,11 @@ class Context:
 
 
 def read(path):
+    """PATH's text (an error if missing or empty; undecodable bytes replaced)."""
     check(os.path.isfile(path), "missing file " + path)
     check(os.path.getsize(path) > 0, "empty file " + path)
-    with open(path) as f:
-        return f.read()
+    with open(path, "rb") as f:
+        return f.read().decode("utf-8", "replace")
 
 
 def contains(path, *texts):
@@ -140,7 +141,7 @@ def tiny_solve_options(threads=True):
     return ["--intervals", INTERVALS, "--max-iter", ITERATIONS] + (["--threads", 1] if threads else [])
 
 
-def results_folder(folder, converged=False, iterations=None, **expected):
+def results_folder(folder, iterations=None, **expected):
     """A gait results folder (docs/results-folder.md): every output present
     and non-empty, summary.json saying what was solved and how it ended."""
     s = read_json(os.path.join(folder, "summary.json"))
@@ -148,7 +149,7 @@ def results_folder(folder, converged=False, iterations=None, **expected):
                 "mesh_intervals", "scheme", "muscle_model", "target_speed", "speed", "stride_length",
                 "duty_factor", "peak_vertical_grf_bw", "goals"):
         check(key in s, "summary.json has no key " + key)
-    check(s["converged"] is converged, "summary.json: converged is %r, expected %r" % (s["converged"], converged))
+    check(s["converged"] is False, "summary.json: converged is %r after a capped solve" % s["converged"])
     check(s["interrupted"] is False, "summary.json: interrupted")
     if iterations is not None:
         check(s["iterations"] == iterations, "summary.json: %r iterations, expected %d" % (s["iterations"], iterations))
@@ -197,8 +198,8 @@ def solve_example(ctx, name, speed, intervals, muscles, options=(), summary=None
         check(text in usage, "%s --help does not say %r:\n%s" % (name, text, usage))
     out = ctx.path("out")
     stdout = ctx.run(name, ["--out", out] + tiny_solve_options() + list(options), 1)
-    check(name + ": did not converge" in stdout, "no 'did not converge' line")
-    check("results in " + out + "/" in stdout, "no 'results in OUT/' line")
+    check(name + ": did not converge" in stdout and "results in " + out + "/" in stdout,
+          "no 'did not converge ... results in OUT/' report; stderr:\n" + ctx.stderr)
     expected = dict(target_speed=speed, muscle_model=muscles, mesh_intervals=INTERVALS, scheme="radau3")
     expected.update(summary or {})
     s = results_folder(out, iterations=ITERATIONS, **expected)
@@ -229,6 +230,19 @@ def planar_walker_walk(ctx):
     results_folder(out, iterations=2, muscle_model="simple")
     ctx.run("planar_walker_walk", ["--out", out, "--intervals", 1], 2)
     check("--intervals" in ctx.stderr, "a mesh of 1 interval refused without naming --intervals")
+    # Converged (exit 0; about 200 iterations on 4 intervals), then a
+    # non-converged run beside it goes to DIR.unconverged, unless --overwrite.
+    done = ctx.path("converged")
+    stdout = ctx.run("planar_walker_walk", ["--out", done, "--intervals", 4, "--threads", 1, "--quiet"], 0)
+    check("planar_walker_walk: converged (Solve_Succeeded)" in stdout, "no 'converged' report")
+    s = read_json(os.path.join(done, "summary.json"))
+    check(s["converged"] is True and s["status"] == "Solve_Succeeded", "summary.json: %r, %r" % (s["converged"], s["status"]))
+    check(abs(s["speed"] - 1.2) < 1e-3, "converged at %g m/s, not the target 1.2" % s["speed"])
+    ctx.run("planar_walker_walk", ["--out", done, "--intervals", 4, "--threads", 1, "--max-iter", 1], 1)
+    check(read_json(os.path.join(done, "summary.json"))["converged"] is True, "a converged result was replaced")
+    check(read_json(os.path.join(done + ".unconverged", "summary.json"))["converged"] is False, "no DIR.unconverged")
+    ctx.run("planar_walker_walk", ["--out", done, "--intervals", 4, "--threads", 1, "--max-iter", 1, "--overwrite"], 1)
+    check(read_json(os.path.join(done, "summary.json"))["converged"] is False, "--overwrite did not replace DIR")
 
 
 # The maximum-speed searches (support's SpeedLadderCommand): one rung
@@ -348,7 +362,7 @@ def tiny_problem(ctx, shipped, name, **sets):
     return path, p
 
 
-def solve_problem_file(ctx, stem, reference=False):
+def solve_problem_file(ctx, stem, reference=False, **expected):
     if reference:
         ctx.reference()
     shipped = os.path.join(ctx.source, "examples", "problems", stem + ".json")
@@ -358,8 +372,10 @@ def solve_problem_file(ctx, stem, reference=False):
     out = ctx.path("out")
     stdout = ctx.run("predgait", ["solve", problem, "--out", out], 1)
     check("did not converge" in stdout and "results in " + out in stdout, "no 'did not converge ... results in OUT' line")
-    return results_folder(out, iterations=ITERATIONS, target_speed=p["speed"], mesh_intervals=INTERVALS,
-                          muscle_model=p.get("muscle_model", "hill"))
+    expected.setdefault("muscle_model", p.get("muscle_model", "hill"))
+    if expected["muscle_model"] is None:
+        del expected["muscle_model"]
+    return results_folder(out, iterations=ITERATIONS, target_speed=p["speed"], mesh_intervals=INTERVALS, **expected)
 
 
 @case("predgait_solve_biped3d_walk")
@@ -370,7 +386,9 @@ def predgait_solve_biped3d_walk(ctx):
 
 @case("predgait_solve_moco_2d_walk")
 def predgait_solve_moco_2d_walk(ctx):
-    s = solve_problem_file(ctx, "moco_2d_walk", reference=True)
+    # Its Hill MTUs have rigid tendons, which summary.json calls "simple"
+    # (muscle_model: whether the dynamics have tendon states).
+    s = solve_problem_file(ctx, "moco_2d_walk", reference=True, muscle_model=None)
     check(s["model"] and "muscle_excitation" in json.dumps(s["goals"]), "summary.json goals: %r" % s["goals"])
 
 
@@ -431,10 +449,27 @@ def predgait_study(ctx):
     ctx.run("predgait", ["study", study, "--out", out, "--jobs", 1], 0)
     check(os.path.getmtime(os.path.join(out, "runs", "fast", "summary.json")) == before, "a rerun solved a finished run again")
     status = ctx.run("predgait", ["study", "--status", out], 0)
-    check("slow" in status and "fast" in status, "--status names no runs")
+    check("2 runs finished (0 converged); 2 of 2 chains complete" in status, "--status: " + status)
     os.remove(os.path.join(out, "results.csv"))
     ctx.run("predgait", ["study", "--collect", out], 0)
     read(os.path.join(out, "results.csv"))
+
+    # --slurm --dry-run: the array script, one task per chain, nothing
+    # submitted or solved; then task 0's command, run here.
+    grid = ctx.path("grid.json")
+    with open(grid, "w") as f:
+        json.dump({"problem": {"model": "planar_walker/planar_walker.urdf", "mesh": {"intervals": INTERVALS},
+                               "ipopt": {"max_iter": ITERATIONS}}, "grid": {"speed": [1.0, 1.4]}}, f)
+    slurm = ctx.path("slurm")
+    ctx.run("predgait", ["study", grid, "--out", slurm, "--slurm", "--dry-run"], 0)
+    contains(os.path.join(slurm, "slurm", "study.sbatch"), "#SBATCH --array=0-1", "study --chain")
+    check(not os.path.exists(os.path.join(slurm, "slurm", "job_id")), "--dry-run submitted a job")
+    check(os.listdir(os.path.join(slurm, "runs")) == [], "--dry-run solved runs")
+    ctx.run("predgait", ["study", "--chain", 0, slurm], 0)
+    results_folder(os.path.join(slurm, "runs", "speed_1"), iterations=ITERATIONS, target_speed=1.0)
+    status = ctx.run("predgait", ["study", "--status", slurm], 1)
+    check("1 of 2 chains complete" in status, "--status: " + status)
+    ctx.run("predgait", ["study", "--collect", slurm], 1)
 
 
 @case("predgait_study_coelophysis_tail_tests")
