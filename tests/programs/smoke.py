@@ -137,8 +137,8 @@ def table(path, columns=()):
     return names, rows
 
 
-def tiny_solve_options(threads=True):
-    return ["--intervals", INTERVALS, "--max-iter", ITERATIONS] + (["--threads", 1] if threads else [])
+def tiny_solve_options():
+    return ["--intervals", INTERVALS, "--max-iter", ITERATIONS, "--threads", 1]
 
 
 def results_folder(folder, iterations=None, **expected):
@@ -247,14 +247,13 @@ def planar_walker_walk(ctx):
 
 # The maximum-speed searches (support's SpeedLadderCommand): one rung
 # (--limit at the start speed), solved by the predgait program as a study.
-def speed_ladder(ctx, name, start, extra=(), help=()):
+def speed_ladder(ctx, name, start, help=()):
     usage = ctx.run(name, ["--help"], 0)
     for text in ["usage: " + name, "(default %g" % start, "--out DIR", "--start V", "--step V", "--limit V",
                  "--intervals N", "--max-iter N", "--guess FILE"] + list(help):
         check(text in usage, "%s --help does not say %r:\n%s" % (name, text, usage))
     out = ctx.path("out")
-    ctx.run(name, ["--out", out, "--intervals", INTERVALS, "--max-iter", ITERATIONS, "--threads", 1, "--limit", start]
-            + list(extra), 0)
+    ctx.run(name, ["--out", out, "--limit", start] + tiny_solve_options(), 0)
     rung = "speed_%g" % start
     results = read_json(os.path.join(out, "results.json"))
     check([r["name"] for r in results["runs"]] == [rung], "results.json runs: %r" % results["runs"])
@@ -291,8 +290,10 @@ def planar_walker_drop(ctx):
     out = ctx.path("out")
     stdout = ctx.run("planar_walker_drop", ["--out", out, "--duration", 0.1, "--drop-height", 0.05], 0)
     check("peak vertical ground force" in stdout and "results in " + out in stdout, "no report of the drop")
-    _, rows = table(os.path.join(out, "coordinates.mot"), ["pelvis_ty"])
+    names, rows = table(os.path.join(out, "coordinates.mot"), ["pelvis_ty"])
     check(abs(float(rows[-1][0]) - 0.1) < 1e-6, "coordinates.mot ends at t = %s, not 0.1" % rows[-1][0])
+    height = [float(r[names.index("pelvis_ty")]) for r in rows]
+    check(height[-1] < height[0] - 0.01, "the pelvis did not fall: %g m -> %g m" % (height[0], height[-1]))
     table(os.path.join(out, "speeds.sto"))
     table(os.path.join(out, "contact_forces.sto"))
     read(os.path.join(out, "coordinates.csv"))
