@@ -1,8 +1,9 @@
 # Smoke tests of the shipped programs: every example binary of examples/ and
 # every `predgait` command README.md shows, run for real on a tiny problem by
 # one driver (smoke.py CASE: the test programs.CASE), in a fresh folder
-# build/programs-test/CASE. Label "programs" (`ctest -L programs`: a few
-# seconds each); the longer ones "programs_slow" (left out by `-LE slow`).
+# build/programs-test/CASE. Label "programs" (`ctest -L programs`): each a
+# second to ~20 s, the set ~25-35 s on 2 cores; a case taking minutes would
+# be "programs_slow" (left out by `-LE slow`): none so far.
 # The tests of reference-data programs skip (exit 77) where the folder is
 # absent: $PREDGAIT_REFERENCE_DATA, else ../shared/reference beside the
 # source tree (support/predgait_support/reference_data.cpp).
@@ -33,7 +34,8 @@ foreach(command info fit_muscles solve_biped3d_walk solve_moco_2d_walk solve_pre
                 check_derivatives study convert_osim_to_urdf convert_urdf_to_osim view)
   predgait_program_test(predgait_${command} programs 300)
 endforeach()
-# README's study: all 13 runs of the tail tests on the tiny mesh, two at a time (about 20 s).
+# README's study: all 13 runs of the tail tests on the tiny mesh, two at a
+# time (4 s; 15-20 s with no MTU-polynomial caches of the variants yet).
 predgait_program_test(predgait_study_coelophysis_tail_tests programs 600 PROCESSORS 2)
 
 # README.md's programs and examples/'s targets each have a test above.
