@@ -179,7 +179,8 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
     j["model_edits"] = nlohmann::json::array();
     for (const AppliedEditSpec& e : problem.model().spec().appliedEdits) j["model_edits"].push_back(e.description);
   }
-  j["muscle_model"] = problem.dynamics().hasTendonStates() ? "hill" : "simple";
+  // The model the problem asked for (a Hill model with rigid tendons, as Moco's 2D model, has no tendon states).
+  j["muscle_model"] = problem.dynamics().settings().model == MuscleModel::Simple ? "simple" : "hill";
   j["status"] = s.solve.status;
   j["converged"] = s.solve.converged;
   j["interrupted"] = s.solve.interrupted;

@@ -26,10 +26,18 @@ std::string rootElementName(const std::string& path) {
   std::string head(64 * 1024, '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<size_t>(in.gcount()));
-  for (size_t i = head.find('<'); i != std::string::npos; i = head.find('<', i + 1)) {
+  for (size_t i = head.find('<'); i != std::string::npos; i = head.find('<', i)) {
     if (i + 1 >= head.size()) break;
+    // Skip what is not an element: a declaration or processing instruction
+    // (to "?>"), a comment (to "-->", it may hold '<'), a DOCTYPE (to '>').
     const char c = head[i + 1];
-    if (c == '?' || c == '!') continue;  // declaration, comment, DOCTYPE
+    const char* close = c == '?' ? "?>" : head.compare(i, 4, "<!--") == 0 ? "-->" : c == '!' ? ">" : nullptr;
+    if (close) {
+      const size_t end = head.find(close, i + 2);
+      if (end == std::string::npos) break;
+      i = end + std::string(close).size();
+      continue;
+    }
     size_t end = i + 1;
     while (end < head.size() && !std::isspace(static_cast<unsigned char>(head[end])) && head[end] != '>' &&
            head[end] != '/')

@@ -19,7 +19,7 @@
 
 TEST(Osim2dGait, WalksFromAColdStart) {
   const std::string reference = predgait::referenceDataDir();
-  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
+  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA, default ../shared/reference; docs/architecture.md)";
   predgait::run::GaitRun study;
   study.modelFile = reference + "/opensim-2d-gait/2D_gait.osim";
   study.problem.targetSpeed = 1.2;
@@ -41,7 +41,7 @@ TEST(Osim2dGait, WalksWithKneeCentresThatFollowTheKneeAngle) {
   // the whole pipeline (import, coupled tree, MTU fits through the moving
   // knee, exact NLP derivatives) converges to a walk.
   const std::string reference = predgait::referenceDataDir();
-  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
+  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA, default ../shared/reference; docs/architecture.md)";
   predgait::ModelSpec spec =
       predgait::testing::withCoupledKnees(predgait::importOsimFile(reference + "/opensim-2d-gait/2D_gait.osim"));
   const auto out = std::filesystem::temp_directory_path() / ("predgait_osim2d_knees_" + std::to_string(::getpid()));
@@ -56,7 +56,7 @@ TEST(Osim2dGait, WalksWithKneeCentresThatFollowTheKneeAngle) {
   std::ostringstream log;
   const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, (out / "result").string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
-  const predgait::Model model = predgait::Model(predgait::importOsimFile(modelFile));
+  const predgait::Model model = predgait::Model::fromFile(modelFile);
   EXPECT_TRUE(model.tree().hasCoupledNodes());
   EXPECT_EQ(model.tree().size(), model.numCoordinates() + 4);
   EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
@@ -70,7 +70,7 @@ TEST(Osim2dGait, MocosPredictionProblemFileConvergesFromAColdStart) {
   // prediction (excitations cubed, weight 10 per distance, Moco's bounds);
   // here on a coarse mesh of 10 intervals (the file's 50 take ~2 min).
   const std::string reference = predgait::referenceDataDir();
-  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA; DESIGN.md)";
+  if (reference.empty()) GTEST_SKIP() << "no reference data (set PREDGAIT_REFERENCE_DATA, default ../shared/reference; docs/architecture.md)";
   // The file names the model through ${PREDGAIT_REFERENCE_DATA}.
   ::setenv("PREDGAIT_REFERENCE_DATA", reference.c_str(), 0);
   predgait::run::GaitRun study =
