@@ -2,8 +2,8 @@
 // muscles, Radau-3 on 50 intervals = 151 nodes, ~51 500 variables): time of
 // the constraint, Jacobian and gradient evaluations on 1 and 2 threads, of
 // the derivative checker, and of Ipopt iterations (s/iteration, the number
-// that decides how fast a gait solve is; see DESIGN.md "Where the time will
-// go").
+// that decides how fast a gait solve is; see docs/architecture.md, "Where the
+// time goes").
 //
 //   bench_collocation --benchmark_filter=Eval          evaluations only
 //   bench_collocation --benchmark_filter=Ipopt         Ipopt iterations

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   const std::string reference = predgait::referenceDataDir();
   if (reference.empty()) {
     std::cerr << "opensim_2d_walk: the reference data folder was not found; set PREDGAIT_REFERENCE_DATA to the\n"
-                 "folder holding opensim-2d-gait/2D_gait.osim (DESIGN.md: ../shared/reference)\n";
+                 "folder holding opensim-2d-gait/2D_gait.osim (default ../shared/reference beside the source tree)\n";
     return 1;
   }
   predgait::examples::ExampleCommand c;

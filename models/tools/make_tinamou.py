@@ -1072,7 +1072,7 @@ def doc(fit_table_file=None):
     a("")
     a("## Torque motors")
     a("")
-    a("None. What was found: the project's summary of [SA] (`../shared/DESIGN.md`) lists ideal torque motors "
+    a("None. What was found: the project's summary of [SA] (its design notes) lists ideal torque motors "
       "only for the *Coelophysis* model (its neck, back and tail joints, and a reserve at its MTP), and [CB] and "
       "[IOB] describe the tinamou model's actuators as 36 muscle-tendon actuators per leg. Nothing retrieved "
       "mentions torque actuators on the tinamou; [SA]'s methods text itself could not be read here, so this "

@@ -1,6 +1,6 @@
 #pragma once
 // Where the externally authored reference models live for predgait's own
-// tests, examples and benchmarks (DESIGN.md): not part of the installed
+// tests, examples and benchmarks (docs/architecture.md, "Reference data"): not part of the installed
 // library, which knows nothing of this development layout.
 #include <string>
 

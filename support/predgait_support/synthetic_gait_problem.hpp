@@ -1,6 +1,6 @@
 #pragma once
 // A synthetic optimal control problem with the block structure of the
-// implicit-dynamics gait problem (DESIGN.md, "Where the time will go"):
+// implicit-dynamics gait problem (docs/architecture.md, "Where the time goes"):
 // per node coordinates q, speeds qdot, activations a and normalised tendon
 // forces F (states) and accelerations qddot, da/dt and dF/dt (slack
 // controls); trivial explicit dynamics; path constraints = inverse-dynamics

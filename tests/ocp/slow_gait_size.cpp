@@ -63,6 +63,6 @@ TEST(GaitSize, IpoptIteratesAndReturnsTheLastIterate) {
   EXPECT_EQ(r.iterations, 3);
   ASSERT_EQ(r.x.size(), t.numVariables());
   // The model's evaluations are a small share of the time: the KKT
-  // factorisation dominates (DESIGN.md, "Where the time will go").
+  // factorisation dominates (docs/performance.md).
   EXPECT_LT(r.evaluationSeconds, 0.5 * r.wallSeconds);
 }

@@ -169,7 +169,7 @@ def results_folder(folder, iterations=None, **expected):
 
 
 # ------------------------------------------------------------ example programs
-# The examples built on support/predgait_support/study_command (one solve):
+# The examples built on support/predgait_support/example_command (one solve):
 # their defaults, checked in --help and summary.json, and options of README's
 # "Every example takes ..." that the test passes on top of the tiny solve.
 SOLVE_EXAMPLES = {

@@ -1,7 +1,7 @@
 #pragma once
 // GaitProblem: a half gait cycle of steady, left-right symmetric, cyclic
 // locomotion at a target average speed, as an ocp::Problem (the formulation
-// of DESIGN.md and docs/gait-problem.md):
+// of docs/gait-problem.md):
 //
 //  states    q, qdot, a (muscle activations), F~_T (normalised tendon forces,
 //            Hill model only), a_m (torque-motor activations)
@@ -116,7 +116,7 @@ public:
   double bodyWeight() const { return bodyWeight_; }
   int baseNode() const { return baseNode_; }
 
-  /// The cold start (DESIGN.md): the pelvis moving forward at the target
+  /// The cold start (docs/gait-problem.md): the pelvis moving forward at the target
   /// speed at its default height, every other coordinate at its default,
   /// activations 0.1, tendon forces in equilibrium, over the guessed
   /// half-cycle duration.
