@@ -80,6 +80,9 @@ TimeSeriesTable readStorageFile(const std::string& path) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (inHeader) {
+      // OpenSim's own writers pad header lines with the column separators
+      // ("nRows=50\t\t\t", "endheader\t\t\t": Moco's reference files).
+      line.erase(line.find_last_not_of(" \t") + 1);
       if (lineNo == 1) t.name = line;
       if (line.rfind("inDegrees=", 0) == 0) {
         const std::string v = line.substr(10);

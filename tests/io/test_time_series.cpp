@@ -64,6 +64,21 @@ TEST(TimeSeries, MalformedStorageNamesFileAndLine) {
   EXPECT_THROW(predgait::readStorageFile(f.string()), predgait::InputError);
 }
 
+// OpenSim's writers pad header lines with the separators of the columns
+// (Moco's referenceCoordinates.sto: "nRows=50\t\t\t...", "endheader\t\t\t..."):
+// such a file reads as OpenSim reads it.
+TEST(TimeSeries, HeaderLinesPaddedWithTabsRead) {
+  const fs::path f = scratchDir() / "padded.sto";
+  std::ofstream(f) << "version=1\t\t\nnRows=2\t\t\nnColumns=3\t\t\ninDegrees=no\t\t\nendheader\t\t\n"
+                      "time\tq\tr\n0\t1\t2\n0.1\t3\t4\n";
+  const predgait::TimeSeriesTable t = predgait::readStorageFile(f.string());
+  EXPECT_EQ(t.name, "version=1");
+  EXPECT_FALSE(t.inDegrees);
+  ASSERT_EQ(t.numRows(), 2);
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"q", "r"}));
+  EXPECT_EQ(t.values(1, 1), 4.0);
+}
+
 // The header's own claims are checked: a duplicated label (one column
 // would be unreachable), row and column counts that disagree with the body
 // (a truncated or edited file), an inDegrees that is neither yes nor no.
