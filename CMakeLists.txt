@@ -124,7 +124,7 @@ predgait_concept(gait DEPENDS core multibody muscle actuator contact model geome
 predgait_concept(run DEPENDS core multibody muscle model opensim geometry solver ocp io view gait)
 # Studies: many runs of one problem (kinds, the local and Slurm runners)
 # and the comparison reports of their results.
-predgait_concept(study DEPENDS core analysis io gait run)
+predgait_concept(study DEPENDS core analysis model io gait run)
 
 add_library(predgait INTERFACE)
 add_library(predgait::predgait ALIAS predgait)

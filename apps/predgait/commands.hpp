@@ -16,6 +16,7 @@ int runCheckDerivatives(const Args& args);
 int runConvert(const Args& args);
 int runView(const Args& args);
 int runStudyCommand(const Args& args);
+int runCompare(const Args& args);
 
 /// True if `flag` is among the arguments (and removes it).
 bool takeFlag(Args& args, const std::string& flag);

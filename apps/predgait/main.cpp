@@ -80,6 +80,9 @@ const char* kUsage =
     "  study STUDY_FILE --out DIR [--jobs N]   (--slurm: an sbatch array; --status/--collect DIR)\n"
     "                        many solves from one study file: runs, grid, ladder, bisection\n"
     "                        (docs/studies.md); resumable; writes results.csv, results.json, plot.svg\n"
+    "  compare RESULT_DIR REFERENCE [--grf FILE] [--cycles half|N] [--coordinates A,B,...] [--out DIR]\n"
+    "                        a predicted gait against a reference motion: RMS per coordinate after the\n"
+    "                        best phase shift, ground reactions, stride and duty factor (docs/analysis.md)\n"
     "  check-derivatives PROBLEM_FILE [--tolerance X] [--hessian [--hessian-tolerance X]]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"
     "  --version             print the version\n"
@@ -106,7 +109,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const Args&)> verbs = {
       {"info", &runInfo}, {"fit-muscles", &runFitMuscles},
       {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert},
-      {"view", &runView}, {"study", &runStudyCommand}};
+      {"view", &runView}, {"study", &runStudyCommand}, {"compare", &runCompare}};
   const auto found = verbs.find(verb);
   if (found == verbs.end()) {
     std::cerr << "predgait: unknown command '" << verb << "'\n" << kUsage;

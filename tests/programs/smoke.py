@@ -387,9 +387,9 @@ def predgait_solve_biped3d_walk(ctx):
 
 @case("predgait_solve_moco_2d_walk")
 def predgait_solve_moco_2d_walk(ctx):
-    # Its Hill MTUs have rigid tendons, which summary.json calls "simple"
-    # (muscle_model: whether the dynamics have tendon states).
-    s = solve_problem_file(ctx, "moco_2d_walk", reference=True, muscle_model=None)
+    # Its Hill MTUs have rigid tendons; summary.json names the model the
+    # problem asked for ("hill"), not whether there are tendon states.
+    s = solve_problem_file(ctx, "moco_2d_walk", reference=True)
     check(s["model"] and "muscle_excitation" in json.dumps(s["goals"]), "summary.json goals: %r" % s["goals"])
 
 
@@ -540,6 +540,28 @@ def predgait_view(ctx):
         text = contains(html, "<html", "</html>", "planar_walker")
         check(len(text) > 100000, "%s: %d bytes, too small to hold three.js" % (html, len(text)))
     ctx.run("predgait", ["view", ctx.path("no_such_folder")], 1)
+
+
+@case("predgait_compare")
+def predgait_compare(ctx):
+    out = ctx.path("out")
+    ctx.run("predgait", ["solve", planar_problem(ctx), "--out", out], 1)
+    # A gait against its own coordinates: nothing to tell apart.
+    stdout = ctx.run("predgait", ["compare", out, os.path.join(out, "coordinates.mot"), "--out", ctx.path("self")], 0)
+    check("wrote " + ctx.path("self") + "/compare.json" in stdout, "no 'wrote DIR/compare.json' line")
+    c = read_json(ctx.path("self", "compare.json"))
+    check(c["reference_cycles"] == 1 and c["mean_rotational_rms_deg"] < 1e-6 and c["phase_shift_percent"] == 0,
+          "self-comparison: %r" % {k: c[k] for k in ("reference_cycles", "mean_rotational_rms_deg", "phase_shift_percent")})
+    names = [s["name"] for s in c["coordinates"]]
+    check("knee_angle_r" in names and "pelvis_tx" not in names, "compared coordinates: %r" % names)
+    for name in names:
+        contains(ctx.path("self", "compare_" + name + ".svg"), "<svg", "predgait", "reference")
+    contains(ctx.path("self", "compare.md"), "Mean RMS", "stride length")
+    # The default output folder is inside the results folder.
+    ctx.run("predgait", ["compare", out, os.path.join(out, "coordinates.mot")], 0)
+    read_json(os.path.join(out, "compare_coordinates", "compare.json"))
+    ctx.run("predgait", ["compare", ctx.path("no_such_folder"), os.path.join(out, "coordinates.mot")], 1)
+    ctx.run("predgait", ["compare", out], 2)
 
 
 def main():
