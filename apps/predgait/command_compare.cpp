@@ -1,6 +1,7 @@
 // predgait compare RESULT_DIR REFERENCE [...]: a predicted gait against a
 // reference motion (docs/analysis.md, "Comparing a gait with a reference
 // motion").
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -46,7 +47,9 @@ int runCompare(const Args& given) {
   const std::string folder =
       out ? *out : (std::filesystem::path(args[0]) / ("compare_" + std::filesystem::path(args[1]).stem().string())).string();
   study::writeReferenceComparison(c, folder);
-  std::cout << "mean RMS over " << c.coordinates.size() << " coordinates' rotational part: " << c.meanRotationalRms
+  const auto rotational = std::count_if(c.coordinates.begin(), c.coordinates.end(),
+                                        [](const study::ComparedSignal& s) { return s.unit == "deg"; });
+  std::cout << "mean RMS over the " << rotational << " rotational coordinates: " << c.meanRotationalRms
             << " deg (largest " << c.maxRotationalRms << " deg, " << c.worstCoordinate << "); phase shift "
             << c.phaseShiftPercent << " %" << (c.swapped ? ", left-right swapped" : "") << "\n"
             << "stride length " << c.predictedStrideLength << " m against " << c.referenceStrideLength
