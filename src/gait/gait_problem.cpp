@@ -294,9 +294,7 @@ void GaitProblem::declareGoalsAndConstraints() {
   ocp::Sparsity& L = integrandSparsity();
   for (const auto& description : settings_.objective) {
     if (!description) throw Error("gait problem: a goal of the objective is null");
-    if (!(description->weight >= 0.0) || !std::isfinite(description->weight))
-      throw Error("gait problem: goal " + description->kind() + " has weight " + text::formatNumber(description->weight) +
-                  " (it must be finite and not negative)");
+    description->checkWeight();
     std::unique_ptr<Goal> goal = description->clone();
     goal->bind(*this);
     if (goal->empty()) continue;

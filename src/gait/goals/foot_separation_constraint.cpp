@@ -1,9 +1,16 @@
 // foot_separation: (p_right - p_left) . z_base >= minimum at every node.
+#include "predgait/gait/goals/foot_separation_constraint.hpp"
+
 #include "goal_support.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/goals/body_point_goals.hpp"
 
 namespace predgait::gait {
+
+namespace {
+const char* const kRight = "right";
+const char* const kLeft = "left";
+const NumberKey kMinimum{"minimum", ValueRange::any()};
+}  // namespace
 
 FootSeparationConstraint::FootSeparationConstraint(BodyPoint right, BodyPoint left, double minimum)
     : PathConstraintOf("foot_separation"), right(std::move(right)), left(std::move(left)), minimum(minimum) {}
@@ -13,15 +20,21 @@ std::string FootSeparationConstraint::formula() const {
 }
 
 std::vector<GoalParameter> FootSeparationConstraint::parameters() const {
-  return {{"right", goal_support::bodyPointJson(right)},
-          {"left", goal_support::bodyPointJson(left)},
-          goal_support::number("minimum", minimum)};
+  return {{kRight, goal_support::bodyPointJson(right)},
+          {kLeft, goal_support::bodyPointJson(left)},
+          goal_support::number(kMinimum, minimum)};
+}
+
+void FootSeparationConstraint::read(const GoalFields& fields) {
+  right = fields.bodyPoint(kRight);
+  left = fields.bodyPoint(kLeft);
+  minimum = fields.number(kMinimum, minimum);
 }
 
 void FootSeparationConstraint::bind(const GaitProblem& problem) {
   const std::string owner = "path constraint foot_separation";
   goal_support::requireFloatingBase(problem, owner);
-  if (!std::isfinite(minimum)) throw Error("gait problem: " + owner + " has a minimum that is not finite");
+  goal_support::requireInRange(owner, kMinimum, minimum);
   right_ = goal_support::station(problem, right, owner);
   left_ = goal_support::station(problem, left, owner);
   rows_ = {{"foot separation " + right.link + "-" + left.link, ocp::Bounds(minimum, ocp::kInfinity), 1.0}};

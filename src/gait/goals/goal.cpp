@@ -2,7 +2,18 @@
 
 #include <algorithm>
 
+#include "goal_support.hpp"
+#include "predgait/gait/goals/goal_fields.hpp"
+
 namespace predgait::gait {
+
+namespace {
+
+// The keys every goal takes besides its own.
+const NumberKey kWeight{"weight", ValueRange::notNegative()};
+const char* const kDivideBy = "divide_by";
+
+}  // namespace
 
 const char* toString(DivideBy d) {
   switch (d) {
@@ -18,5 +29,27 @@ std::string Goal::label() const {
   std::replace(s.begin(), s.end(), '_', ' ');
   return s;
 }
+
+std::vector<GoalParameter> Goal::entry() const {
+  std::vector<GoalParameter> out = {goal_support::number(kWeight.key, weight),
+                                    goal_support::quoted(kDivideBy, toString(divideBy))};
+  for (GoalParameter& p : parameters()) out.push_back(std::move(p));
+  return out;
+}
+
+void Goal::readEntry(const GoalFields& fields) {
+  read(fields);
+  weight = fields.number(kWeight, weight);
+  const DivideBy all[] = {DivideBy::Distance, DivideBy::Duration, DivideBy::None};
+  std::vector<std::string> divisors;
+  for (DivideBy d : all) divisors.push_back(toString(d));
+  const std::string by = fields.choice(kDivideBy, toString(divideBy), divisors);
+  divideBy = all[std::find(divisors.begin(), divisors.end(), by) - divisors.begin()];
+}
+
+void Goal::checkWeight() const { goal_support::requireInRange("goal " + kind_, kWeight, weight); }
+
+void Goal::read(const GoalFields&) {}
+void PathConstraint::read(const GoalFields&) {}
 
 }  // namespace predgait::gait

@@ -12,6 +12,12 @@ std::string jsonString(const std::string& s) {
   return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+std::string jsonStrings(const std::vector<std::string>& names) {
+  std::string list = "[";
+  for (const std::string& name : names) list += (list.size() > 1 ? ", " : "") + jsonString(name);
+  return list + "]";
+}
+
 std::string bodyPointJson(const BodyPoint& p) {
   return "{\"link\": " + jsonString(p.link) + ", \"point\": [" + text::formatNumber(p.point.x()) + ", " +
          text::formatNumber(p.point.y()) + ", " + text::formatNumber(p.point.z()) + "]}";

@@ -7,6 +7,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/gait/goals/goal.hpp"
+#include "predgait/gait/goals/goal_fields.hpp"
 #include "predgait/multibody/kinematic_tree.hpp"
 #include "predgait/multibody/tree_data.hpp"
 
@@ -23,34 +24,25 @@ inline Power power(double v, double p) {
   return {std::pow(a, p), p * std::pow(a, p - 1.0) * s};
 }
 
-/// (1/K) Σ_k |values[index[k]]|^p and, if gradient is not null, its partials
-/// in index order: the effort goals' mean of powers.
-inline double meanPower(const double* values, const std::vector<int>& index, double p, double* gradient) {
-  const double count = static_cast<double>(index.size());
-  double sum = 0.0;
-  for (size_t k = 0; k < index.size(); ++k) {
-    const Power t = power(values[index[k]], p);
-    sum += t.value;
-    if (gradient) gradient[k] = t.derivative / count;
-  }
-  return sum / count;
-}
-
-/// Exponents must be positive and finite (the error names the goal).
-inline void requireExponent(const Goal& goal, double p) {
-  if (!(p > 0.0) || !std::isfinite(p))
-    throw Error("gait problem: goal " + goal.kind() + " has exponent " + text::formatNumber(p) +
-                " (it must be positive)");
+/// Throws predgait::Error unless `k.range` holds x: the defensive check at
+/// bind of a number a C++ user may have set ("gait problem: goal
+/// muscle_activation has exponent -2 (it must be positive)").
+inline void requireInRange(const std::string& owner, const NumberKey& k, double x) {
+  if (!k.range.contains(x))
+    throw Error("gait problem: " + owner + " has " + k.key + " " + text::formatNumber(x) + " (it " +
+                k.range.requirement() + ")");
 }
 
 /// A JSON string literal of s (quotes, backslashes and control characters escaped).
 std::string jsonString(const std::string& s);
 
 inline GoalParameter number(const std::string& key, double v) { return {key, text::formatNumber(v)}; }
+inline GoalParameter number(const NumberKey& k, double v) { return number(k.key, v); }
 inline GoalParameter quoted(const std::string& key, const std::string& v) { return {key, jsonString(v)}; }
+/// ["a", "b"] as JSON text.
+std::string jsonStrings(const std::vector<std::string>& names);
 /// {"link": ..., "point": [x, y, z]} as JSON text.
 std::string bodyPointJson(const BodyPoint& p);
-
 
 /// The tree station of a body point; an unknown link is an error naming
 /// `owner` (e.g. "goal midline").

@@ -1,14 +1,29 @@
 // joint_acceleration: mean over coordinates of (qddot / unit)^2, unit = g/h
 // for rotations and g for translations (dynamic similarity), or the
 // acceleration's own bound magnitude (unit "bounds", PredSim's scaling).
+#include "predgait/gait/goals/joint_acceleration_goal.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "goal_support.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/goals/effort_goals.hpp"
 
 namespace predgait::gait {
+
+namespace {
+
+const char* const kCoordinates = "coordinates";
+const char* const kExclude = "exclude";
+const char* const kUnit = "unit";
+// The units by name, in the order of JointAccelerationGoal::Unit.
+const std::vector<std::string> kUnitNames = {"dynamic_similarity", "bounds"};
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
 
 JointAccelerationGoal::JointAccelerationGoal(double weight, DivideBy d) : GoalOf("joint_acceleration", weight, d) {}
 
@@ -18,26 +33,22 @@ std::string JointAccelerationGoal::formula() const {
   return over + " of (q̈ / (g/h))² (rotations) or (q̈ / g)² (translations)";
 }
 
-namespace {
-
-std::string nameList(const std::vector<std::string>& names) {
-  std::string list = "[";
-  for (const std::string& name : names) list += (list.size() > 1 ? ", " : "") + goal_support::jsonString(name);
-  return list + "]";
-}
-
-bool contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-}  // namespace
-
 std::vector<GoalParameter> JointAccelerationGoal::parameters() const {
-  std::vector<GoalParameter> p;
-  if (!included.empty()) p.push_back({"coordinates", nameList(included)});
-  if (!excluded.empty()) p.push_back({"exclude", nameList(excluded)});
-  if (unit == Unit::Bounds) p.push_back(goal_support::quoted("unit", "bounds"));
-  return p;
+  // The defaults (every coordinate, dynamic similarity) go without saying.
+  const std::string unitName = kUnitNames[static_cast<size_t>(unit)];
+  return {{kCoordinates, included.empty() ? "" : goal_support::jsonStrings(included)},
+          {kExclude, excluded.empty() ? "" : goal_support::jsonStrings(excluded)},
+          {kUnit, unit == Unit::DynamicSimilarity ? "" : goal_support::jsonString(unitName)}};
+}
+
+void JointAccelerationGoal::read(const GoalFields& fields) {
+  excluded = fields.names(kExclude);
+  included = fields.names(kCoordinates);
+  if (!included.empty() && !excluded.empty())
+    fields.fail(kCoordinates, std::string("cannot be given with \"") + kExclude +
+                                  "\": name the coordinates to include or to leave out");
+  const std::string name = fields.choice(kUnit, kUnitNames[static_cast<size_t>(unit)], kUnitNames);
+  unit = static_cast<Unit>(std::find(kUnitNames.begin(), kUnitNames.end(), name) - kUnitNames.begin());
 }
 
 void JointAccelerationGoal::bind(const GaitProblem& problem) {

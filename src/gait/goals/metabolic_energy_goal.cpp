@@ -9,6 +9,15 @@
 
 namespace predgait::gait {
 
+namespace {
+
+const NumberKey kExponent{"exponent", ValueRange::positive()};
+const NumberKey kSlowTwitchFraction{"slow_twitch_fraction", ValueRange::between(0.0, 1.0)};
+const NumberKey kSpecificTension{"specific_tension", ValueRange::positive("a specific tension, Pa")};
+const char* const kMuscles = "muscles";
+
+}  // namespace
+
 MetabolicEnergyGoal::MetabolicEnergyGoal(double weight, double exponent, DivideBy d)
     : GoalOf("metabolic_energy", weight, d), exponent(exponent) {}
 
@@ -17,43 +26,48 @@ std::string MetabolicEnergyGoal::formula() const {
 }
 
 std::vector<GoalParameter> MetabolicEnergyGoal::parameters() const {
-  std::vector<GoalParameter> out = {goal_support::number("exponent", exponent),
-                                    goal_support::number("slow_twitch_fraction", defaults.slowTwitchFraction),
-                                    goal_support::number("specific_tension", defaults.specificTension)};
-  if (!muscles.empty()) {
-    std::string s = "{";
-    for (const auto& [name, o] : muscles) {
-      s += (s.size() > 1 ? ", " : "") + goal_support::jsonString(name) + ": {";
-      std::string fields;
-      if (o.slowTwitchFraction >= 0.0) fields += "\"slow_twitch_fraction\": " + text::formatNumber(o.slowTwitchFraction);
-      if (o.specificTension > 0.0)
-        fields += (fields.empty() ? "" : ", ") + std::string("\"specific_tension\": ") + text::formatNumber(o.specificTension);
-      s += fields + "}";
-    }
-    out.push_back({"muscles", s + "}"});
+  // Per MTU only what it overrides; no overrides go without saying.
+  std::string table;
+  for (const auto& [name, o] : muscles) {
+    std::vector<GoalParameter> set;
+    if (o.slowTwitchFraction >= 0.0) set.push_back(goal_support::number(kSlowTwitchFraction, o.slowTwitchFraction));
+    if (o.specificTension > 0.0) set.push_back(goal_support::number(kSpecificTension, o.specificTension));
+    std::string fields;
+    for (const GoalParameter& p : set) fields += (fields.empty() ? "" : ", ") + goal_support::jsonString(p.key) + ": " + p.json;
+    table += (table.empty() ? "{" : ", ") + goal_support::jsonString(name) + ": {" + fields + "}";
   }
-  return out;
+  return {goal_support::number(kExponent, exponent),
+          goal_support::number(kSlowTwitchFraction, defaults.slowTwitchFraction),
+          goal_support::number(kSpecificTension, defaults.specificTension),
+          {kMuscles, table.empty() ? "" : table + "}"}};
+}
+
+void MetabolicEnergyGoal::read(const GoalFields& fields) {
+  exponent = fields.number(kExponent, exponent);
+  defaults.slowTwitchFraction = fields.number(kSlowTwitchFraction, defaults.slowTwitchFraction);
+  defaults.specificTension = fields.number(kSpecificTension, defaults.specificTension);
+  if (!fields.has(kMuscles)) return;
+  for (const auto& [name, values] : fields.numberTable(kMuscles, {kSlowTwitchFraction, kSpecificTension})) {
+    MuscleOverride& o = muscles[name];
+    if (const auto it = values.find(kSlowTwitchFraction.key); it != values.end()) o.slowTwitchFraction = it->second;
+    if (const auto it = values.find(kSpecificTension.key); it != values.end()) o.specificTension = it->second;
+  }
 }
 
 void MetabolicEnergyGoal::bind(const GaitProblem& problem) {
   const std::string owner = "goal metabolic_energy";
-  goal_support::requireExponent(*this, exponent);
+  goal_support::requireInRange(owner, kExponent, exponent);
+  goal_support::requireInRange(owner, kSlowTwitchFraction, defaults.slowTwitchFraction);
+  goal_support::requireInRange(owner, kSpecificTension, defaults.specificTension);
   const MusculoskeletalDynamics& dyn = problem.dynamics();
-  auto checkFraction = [&](double f, const std::string& where) {
-    if (!(f >= 0.0 && f <= 1.0))
-      throw Error("gait problem: " + owner + ": " + where + " slow-twitch fraction " + text::formatNumber(f) +
-                  " (it must lie in [0, 1])");
-  };
-  checkFraction(defaults.slowTwitchFraction, "the default");
-  if (!(defaults.specificTension > 0.0))
-    throw Error("gait problem: " + owner + ": the default specific tension must be positive");
   for (const auto& [name, o] : muscles) {
     bool found = false;
     for (const auto& mu : dyn.muscles()) found = found || mu.name == name;
     if (!found)
       throw Error("gait problem: " + owner + " sets parameters of MTU " + text::inQuotes(name) + ", which model " +
                   problem.model().name() + " does not have");
-    if (o.slowTwitchFraction >= 0.0) checkFraction(o.slowTwitchFraction, "MTU " + name + "'s");
+    // Below the range: the default (MuscleOverride).
+    if (o.slowTwitchFraction >= 0.0) goal_support::requireInRange(owner + " for MTU " + name, kSlowTwitchFraction, o.slowTwitchFraction);
   }
   terms_.clear();
   columns_.clear();

@@ -1,10 +1,15 @@
 // midline: mean over points of w d^2, d the point's distance from the
 // floating base's sagittal plane.
+#include "predgait/gait/goals/midline_goal.hpp"
+
 #include "goal_support.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/goals/body_point_goals.hpp"
 
 namespace predgait::gait {
+
+namespace {
+const char* const kPoints = "points";
+}  // namespace
 
 MidlineGoal::MidlineGoal(std::vector<WeightedBodyPoint> points, double weight, DivideBy d)
     : GoalOf("midline", weight, d), points(std::move(points)) {}
@@ -20,8 +25,10 @@ std::vector<GoalParameter> MidlineGoal::parameters() const {
     p.pop_back();  // reopen the object for the point's own weight
     list += (i ? ", " : "") + p + ", \"weight\": " + text::formatNumber(points[i].weight) + "}";
   }
-  return {{"points", list + "]"}};
+  return {{kPoints, list + "]"}};
 }
+
+void MidlineGoal::read(const GoalFields& fields) { points = fields.weightedBodyPoints(kPoints); }
 
 void MidlineGoal::bind(const GaitProblem& problem) {
   if (points.empty()) throw Error("gait problem: goal midline has no points");

@@ -1,8 +1,8 @@
 // passive_torque: mean over coordinates with a limit-torque law of
 // (tau_limit / (m g h))^2.
-#include "goal_support.hpp"
+#include "predgait/gait/goals/passive_torque_goal.hpp"
+
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/goals/effort_goals.hpp"
 
 namespace predgait::gait {
 

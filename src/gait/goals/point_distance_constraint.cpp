@@ -1,12 +1,35 @@
 // point_distance: sum over the chosen ground axes of (p_a - p_b)_i^2 >=
 // minimum^2 at every node. The squared distance is smooth where the points
 // meet (the distance itself is not), and its row is scaled by minimum^2.
+#include "predgait/gait/goals/point_distance_constraint.hpp"
+
 #include "goal_support.hpp"
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/goals/body_point_goals.hpp"
 #include "predgait/multibody/stations.hpp"
 
 namespace predgait::gait {
+
+namespace {
+
+const char* const kA = "a";
+const char* const kB = "b";
+const char* const kDirections = "directions";
+const NumberKey kMinimum{"minimum", ValueRange::positive("the least distance, m")};
+const NumberKey kMaximum{"maximum", ValueRange::any()};  // m, above the minimum
+
+// The ground axes of `directions` (0 x, 1 y, 2 z); empty if it is not a
+// non-empty subset of "xyz", each axis once.
+std::vector<int> groundAxes(const std::string& directions) {
+  std::vector<int> axes;
+  for (char c : directions) {
+    const int axis = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
+    if (axis < 0 || std::count(axes.begin(), axes.end(), axis)) return {};
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
+}  // namespace
 
 PointDistanceConstraint::PointDistanceConstraint(BodyPoint a, BodyPoint b, double minimum, std::string directions)
     : PathConstraintOf("point_distance"), a(std::move(a)), b(std::move(b)), minimum(minimum),
@@ -17,27 +40,35 @@ std::string PointDistanceConstraint::formula() const {
 }
 
 std::vector<GoalParameter> PointDistanceConstraint::parameters() const {
-  std::vector<GoalParameter> out = {{"a", goal_support::bodyPointJson(a)},
-          {"b", goal_support::bodyPointJson(b)},
-          goal_support::quoted("directions", directions),
-          goal_support::number("minimum", minimum)};
-  if (std::isfinite(maximum)) out.push_back(goal_support::number("maximum", maximum));
-  return out;
+  // No maximum (infinite) goes without saying.
+  return {{kA, goal_support::bodyPointJson(a)},
+          {kB, goal_support::bodyPointJson(b)},
+          goal_support::quoted(kDirections, directions),
+          goal_support::number(kMinimum, minimum),
+          {kMaximum.key, std::isfinite(maximum) ? text::formatNumber(maximum) : ""}};
+}
+
+void PointDistanceConstraint::read(const GoalFields& fields) {
+  if (!fields.has(kMinimum.key)) fields.fail(kMinimum.key, "missing: " + kMinimum.range.meaning);
+  minimum = fields.number(kMinimum, minimum);
+  directions = fields.text(kDirections, directions);
+  if (groundAxes(directions).empty())
+    fields.fail(kDirections, "must be a subset of \"xyz\" (e.g. \"xz\", the ground plane)");
+  a = fields.bodyPoint(kA);
+  b = fields.bodyPoint(kB);
+  if (fields.has(kMaximum.key)) {
+    maximum = fields.number(kMaximum, maximum);
+    if (!(maximum > minimum)) fields.fail(kMaximum.key, "must exceed the minimum");
+  }
 }
 
 void PointDistanceConstraint::bind(const GaitProblem& problem) {
   const std::string owner = "path constraint point_distance";
-  if (!(minimum > 0.0) || !std::isfinite(minimum))
-    throw Error("gait problem: " + owner + " has minimum " + text::formatNumber(minimum) + " (it must be positive)");
-  axes_.clear();
-  for (char c : directions) {
-    const int axis = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
-    if (axis < 0 || std::count(axes_.begin(), axes_.end(), axis))
-      throw Error("gait problem: " + owner + " has directions " + text::inQuotes(directions) +
-                  " (a subset of \"xyz\", each axis once)");
-    axes_.push_back(axis);
-  }
-  if (axes_.empty()) throw Error("gait problem: " + owner + " has no directions");
+  goal_support::requireInRange(owner, kMinimum, minimum);
+  axes_ = groundAxes(directions);
+  if (axes_.empty())
+    throw Error("gait problem: " + owner + " has directions " + text::inQuotes(directions) +
+                " (a non-empty subset of \"xyz\", each axis once)");
   a_ = goal_support::station(problem, a, owner);
   b_ = goal_support::station(problem, b, owner);
   if (!(maximum > minimum))

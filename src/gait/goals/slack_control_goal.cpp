@@ -1,7 +1,7 @@
 // slack: mean of (da/dt)^2 over MTUs and (dF~_T/dt)^2 over compliant tendons.
-#include "goal_support.hpp"
+#include "predgait/gait/goals/slack_control_goal.hpp"
+
 #include "predgait/gait/gait_problem.hpp"
-#include "predgait/gait/goals/effort_goals.hpp"
 
 namespace predgait::gait {
 

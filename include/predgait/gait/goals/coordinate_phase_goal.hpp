@@ -27,6 +27,9 @@ public:
   /// Amplitude scales A_a, A_b; <= 0: a quarter of the coordinate's range.
   double amplitudeA = 0.0, amplitudeB = 0.0;
 
+protected:
+  void read(const GoalFields& fields) override;
+
 private:
   // Per coordinate (a then b): its state, its partner's, sigma, 1 / (2 A).
   struct Part {

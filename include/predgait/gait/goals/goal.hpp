@@ -15,6 +15,12 @@
 // Goals and constraints in GaitProblemSettings are unbound descriptions
 // (parameters only); GaitProblem binds its own copies (clone + bind), so
 // one description can serve many problems.
+//
+// Each kind owns its keys: it reads them from its entry of a problem file
+// (read, through GoalFields: no JSON here), lists them with their values
+// (parameters: what --print-problem prints and the keys an entry may hold)
+// and checks them again when bound, for goals made in C++. One header and
+// one source per kind; the catalog (goal_catalog.hpp) names the kinds.
 #include <memory>
 #include <string>
 #include <utility>
@@ -28,6 +34,7 @@
 namespace predgait::gait {
 
 class GaitProblem;
+class GoalFields;
 
 /// What a goal's integral is divided by.
 enum class DivideBy {
@@ -44,6 +51,12 @@ struct BodyPoint {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
+/// A BodyPoint with a weight (midline goals weigh their points).
+struct WeightedBodyPoint {
+  BodyPoint point;
+  double weight = 1.0;
+};
+
 /// One node as goals and constraints see it: its variables (physical
 /// units, laid out as GaitProblem::qState and friends say) and the
 /// musculoskeletal dynamics evaluated there (kinematics in dynamics.tree,
@@ -57,7 +70,10 @@ struct GaitNode {
   const MusculoskeletalDynamics::Data& dynamics;
 };
 
-/// A parameter as it is written in a problem file: key and JSON text.
+/// A parameter as it is written in a problem file: key and JSON text. An
+/// empty text leaves the key out of print (a default that goes without
+/// saying, such as no excluded coordinates); the key is still one the
+/// entry may hold.
 struct GoalParameter {
   std::string key;
   std::string json;
@@ -76,9 +92,16 @@ public:
   virtual std::string label() const;
   /// The integrand, as docs/gait-problem.md writes it.
   virtual std::string formula() const = 0;
-  /// The goal's own parameters (weight and divide_by excepted), for
-  /// printing the problem.
+  /// The goal's own parameters (weight and divide_by excepted): every key
+  /// its entry may hold, in print order, with its value.
   virtual std::vector<GoalParameter> parameters() const { return {}; }
+  /// The whole entry but its kind: weight, divide_by, then parameters().
+  std::vector<GoalParameter> entry() const;
+  /// Reads weight, divide_by and the goal's own parameters from its entry
+  /// (the catalog has refused keys not in entry() already).
+  void readEntry(const GoalFields& fields);
+  /// Throws predgait::Error unless the weight is finite and not negative.
+  void checkWeight() const;
 
   virtual std::unique_ptr<Goal> clone() const = 0;
   /// Resolves names against the problem's model and layout and declares
@@ -98,6 +121,11 @@ public:
   DivideBy divideBy = DivideBy::Distance;
 
 protected:
+  /// Reads the goal's own parameters (each key checked as it is read:
+  /// fields.fail names the file and the key). The defaults are the
+  /// constructor's.
+  virtual void read(const GoalFields& fields);
+
   std::vector<int> columns_;
 
 private:
@@ -112,7 +140,11 @@ public:
 
   const std::string& kind() const { return kind_; }
   virtual std::string formula() const = 0;
+  /// Every key of the constraint's entry, in print order, with its value.
   virtual std::vector<GoalParameter> parameters() const { return {}; }
+  /// Reads the constraint's parameters from its entry (as Goal::read; the
+  /// catalog has refused keys not in parameters() already).
+  virtual void read(const GoalFields& fields);
 
   virtual std::unique_ptr<PathConstraint> clone() const = 0;
   /// Resolves names and declares rows() and pattern(). Throws
@@ -139,11 +171,12 @@ private:
   std::string kind_;
 };
 
-/// Supplies clone() for a goal or constraint class Derived.
-template <class Derived>
-class GoalOf : public Goal {
+/// Supplies clone() for a goal class Derived of Base (Goal or a family's
+/// base such as PowerMeanGoal).
+template <class Derived, class Base = Goal>
+class GoalOf : public Base {
 public:
-  using Goal::Goal;
+  using Base::Base;
   std::unique_ptr<Goal> clone() const override { return std::make_unique<Derived>(static_cast<const Derived&>(*this)); }
 };
 template <class Derived>

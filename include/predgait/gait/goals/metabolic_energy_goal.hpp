@@ -16,7 +16,6 @@ namespace predgait::gait {
 class MetabolicEnergyGoal final : public GoalOf<MetabolicEnergyGoal> {
 public:
   explicit MetabolicEnergyGoal(double weight = 1.0, double exponent = 2.0, DivideBy d = DivideBy::Distance);
-  std::string label() const override { return "metabolic energy"; }
   std::string formula() const override;
   std::vector<GoalParameter> parameters() const override;
   void bind(const GaitProblem& problem) override;
@@ -35,6 +34,9 @@ public:
     double specificTension = -1.0;     ///< <= 0: the default
   };
   std::map<std::string, MuscleOverride> muscles;
+
+protected:
+  void read(const GoalFields& fields) override;
 
 private:
   struct Term {
