@@ -52,7 +52,7 @@ void checkLeftRight(const Model& model, const GaitRun& study, std::ostream* log)
 }  // namespace
 
 GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log) {
-  if (!(study.problem.targetSpeed > 0.0)) throw Error("gait study: the target speed must be positive");
+  // The speed is checked by GaitProblem, which C++ users may build alone.
   if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
   ModelSpec spec = readModelFile(findModelFile(study.modelFile));
   GaitProblemSettings settings = study.problem;

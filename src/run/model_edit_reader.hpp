@@ -4,16 +4,14 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "predgait/core/strict_json.hpp"
 #include "predgait/model/model_edits.hpp"
 
 namespace predgait::run {
 
-/// The edits of the list `list`, the value of the top-level key `key` of the
-/// JSON text `text` read from `file`; each edit's SourceLocation is the line
-/// its entry starts on. Throws InputError naming the file, line and key.
-std::vector<ModelEdit> readModelEditList(const nlohmann::json& list, const std::string& file, const std::string& text,
-                                         const std::string& key);
+/// The edits of the list `list` (a problem's or a variant's
+/// "model_edits"); each edit's SourceLocation is the line its entry starts
+/// on. Throws InputError naming the file, line and key.
+std::vector<ModelEdit> readModelEditList(const JsonValue& list);
 
 }  // namespace predgait::run
