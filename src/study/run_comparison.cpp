@@ -12,7 +12,10 @@
 #include "predgait/analysis/principal_components.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/core/strict_json.hpp"
+#include "predgait/core/text_numbers.hpp"
 #include "predgait/io/svg_plot.hpp"
+#include "report_reader.hpp"
 
 namespace predgait::study {
 
@@ -407,89 +410,62 @@ void writeRunComparisonReport(const std::vector<RunComparison>& runs, const std:
 
 namespace {
 
-// Report keys, read strictly: the errors name the file and the key path.
-class ReportReader {
-public:
-  ReportReader(std::string file, std::string prefix) : file_(std::move(file)), prefix_(std::move(prefix)) {}
-  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-    throw InputError({file_, 0}, "\"" + prefix_ + (key.empty() ? "" : "." + key) + "\"", message);
+// A coordinate as a signal, "-" before it negating it.
+SignalRef signalOf(const JsonValue& v) {
+  std::string s = v.name();
+  SignalRef r;
+  if (s[0] == '-') {
+    r.negate = true;
+    s.erase(0, 1);
   }
-  std::string text(const nlohmann::json& v, const std::string& key) const {
-    if (!v.is_string() || v.get<std::string>().empty()) fail(key, "must be a non-empty string");
-    return v.get<std::string>();
-  }
-  std::vector<std::string> texts(const nlohmann::json& v, const std::string& key) const {
-    if (!v.is_array()) fail(key, "must be a list of strings");
-    std::vector<std::string> out;
-    for (size_t i = 0; i < v.size(); ++i) out.push_back(text(v[i], key + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-  SignalRef signal(const nlohmann::json& v, const std::string& key) const {
-    std::string s = text(v, key);
-    SignalRef r;
-    if (s[0] == '-') {
-      r.negate = true;
-      s.erase(0, 1);
-    }
-    if (s.empty()) fail(key, "names no coordinate");
-    r.coordinate = s;
-    return r;
-  }
-
-private:
-  std::string file_, prefix_;
-};
+  if (s.empty()) v.fail("names no coordinate");
+  r.coordinate = s;
+  return r;
+}
 
 }  // namespace
 
-RunComparisonReport parseRunComparisonReport(const std::string& jsonText, const std::string& file,
-                                             const std::string& keyPrefix) {
-  const ReportReader in(file, keyPrefix);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(jsonText);
-  } catch (const nlohmann::json::exception& e) {
-    in.fail("", std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) in.fail("", "must be an object");
+RunComparisonReport readRunComparisonReport(const JsonValue& j) {
+  if (!j.isObject()) j.fail("must be an object");
+  j.allowOnly({"title", "basename", "reference", "highlight", "samples", "peak_to_peak", "phase_lags",
+               "phase_lags_vs_reference", "activation_side", "rmsd_excluded", "momentum_axes"});
   RunComparisonReport r;
-  for (const auto& [key, v] : j.items()) {
-    if (key == "comment") continue;
-    if (key == "title") r.title = in.text(v, key);
-    else if (key == "basename") r.basename = in.text(v, key);
-    else if (key == "reference") r.reference = in.text(v, key);
-    else if (key == "highlight") r.highlight = in.text(v, key);
-    else if (key == "samples") {
-      if (!v.is_number_integer() || v.get<std::int64_t>() < 8 || v.get<std::int64_t>() > 100000)
-        in.fail(key, "must be a whole number from 8 to 100000");
-      r.settings.samples = v.get<int>();
-    } else if (key == "peak_to_peak") r.settings.amplitudeCoordinates = in.texts(v, key);
-    else if (key == "phase_lags") {
-      if (!v.is_array()) in.fail(key, "must be a list of {\"label\", \"a\", \"b\"}");
-      for (size_t i = 0; i < v.size(); ++i) {
-        const std::string at = key + "[" + std::to_string(i) + "]";
-        if (!v[i].is_object()) in.fail(at, "must be {\"label\", \"a\", \"b\"}");
-        for (const auto& [k, x] : v[i].items())
-          if (k != "label" && k != "a" && k != "b" && k != "comment") in.fail(at + "." + k, "unknown key (a typo?)");
-        for (const char* k : {"label", "a", "b"})
-          if (!v[i].contains(k)) in.fail(at + "." + k, "is missing");
-        r.settings.phaseLags.push_back({in.text(v[i]["label"], at + ".label"), in.signal(v[i]["a"], at + ".a"),
-                                        in.signal(v[i]["b"], at + ".b")});
-      }
-    } else if (key == "phase_lags_vs_reference") r.settings.lagsAgainstReference = in.texts(v, key);
-    else if (key == "activation_side") r.settings.activationSide = in.text(v, key);
-    else if (key == "rmsd_excluded") r.settings.rmsdExcluded = in.texts(v, key);
-    else if (key == "momentum_axes") {
-      r.settings.momentumAxes.clear();
-      for (const std::string& a : in.texts(v, key)) {
-        if (a != "x" && a != "y" && a != "z") in.fail(key, "axes are \"x\", \"y\" or \"z\", not \"" + a + "\"");
-        r.settings.momentumAxes.push_back(a[0]);
-      }
-    } else {
-      in.fail(key, "unknown key (a typo?)");
+  RunComparisonSettings& settings = r.settings;
+  for (auto [key, text] : {std::pair{"title", &r.title}, std::pair{"basename", &r.basename},
+                           std::pair{"reference", &r.reference}, std::pair{"highlight", &r.highlight},
+                           std::pair{"activation_side", &settings.activationSide}})
+    if (j.has(key)) *text = j[key].name();
+  settings.samples = j.wholeNumber("samples", settings.samples, ValueRange::between(8, 100000, "samples per cycle"));
+  for (auto [key, list] : {std::pair{"peak_to_peak", &settings.amplitudeCoordinates},
+                           std::pair{"phase_lags_vs_reference", &settings.lagsAgainstReference},
+                           std::pair{"rmsd_excluded", &settings.rmsdExcluded}})
+    if (j.has(key)) *list = j[key].names();
+  if (j.has("phase_lags")) {
+    const JsonValue lags = j["phase_lags"];
+    lags.requireList("{\"label\", \"a\", \"b\"}");
+    for (size_t i = 0; i < lags.size(); ++i) {
+      const JsonValue lag = lags[i];
+      if (!lag.isObject()) lag.fail("must be {\"label\", \"a\", \"b\"}");
+      lag.allowOnly({"label", "a", "b"});
+      settings.phaseLags.push_back(
+          {lag.required("label").name(), signalOf(lag.required("a")), signalOf(lag.required("b"))});
+    }
+  }
+  if (j.has("momentum_axes")) {
+    settings.momentumAxes.clear();
+    for (const std::string& a : j["momentum_axes"].names()) {
+      if (a != "x" && a != "y" && a != "z") j.fail("momentum_axes", "axes are \"x\", \"y\" or \"z\", not \"" + a + "\"");
+      settings.momentumAxes.push_back(a[0]);
     }
   }
   return r;
+}
+
+RunComparisonReport parseRunComparisonReport(const std::string& jsonText, const std::string& file,
+                                             const std::string& keyPrefix) {
+  // A report given as text (not a file's own: no lines), its keys under `keyPrefix`.
+  const JsonDocument doc(file, "{" + text::inQuotes(keyPrefix) + ": " + jsonText + "\n}", "report", false);
+  return readRunComparisonReport(doc.root()[keyPrefix]);
 }
 
 void writeRunComparisonReport(const RunComparisonReport& report,

@@ -14,6 +14,8 @@
 #include "predgait/run/gait_run.hpp"
 #include "predgait/run/problem_file.hpp"
 #include "predgait/core/strict_json.hpp"
+#include "predgait/core/text_numbers.hpp"
+#include "report_reader.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -24,23 +26,6 @@ using namespace gait;
 using namespace run;
 
 namespace {
-
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& message) {
-  throw InputError({file, 0}, key.empty() ? "study file" : "\"" + key + "\"", message);
-}
-
-void allowOnly(const std::string& file, const json& object, const std::string& where,
-               const std::set<std::string>& keys) {
-  for (auto it = object.begin(); it != object.end(); ++it)
-    if (!keys.count(it.key())) fail(file, where.empty() ? it.key() : where + "." + it.key(), "unknown key (a typo?)");
-}
-
-double number(const std::string& file, const json& object, const std::string& key, const std::string& where) {
-  if (!object.contains(key)) fail(file, where + "." + key, "missing");
-  const json& v = object.at(key);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) fail(file, where + "." + key, "must be a finite number");
-  return v.get<double>();
-}
 
 // A swept number as it would be typed: start + k step and lower + i
 // resolution carry binary fuzz (2.62 + 0.05 = 2.6700000000000004) that would
@@ -73,14 +58,26 @@ std::string shortKey(const std::string& key) {
 
 std::string numberText(double x) { return json(tidy(x)).dump(); }
 
-std::vector<StudySetting> settingsOf(const std::string& file, const json& object, const std::string& where) {
-  if (!object.is_object()) fail(file, where, "must be an object {\"problem.key\": value, ...}");
+// A problem-file key as a study names it: dotted ("mesh.intervals"), no
+// empty part. `at` is where the key stands, for the error.
+void checkSettingKey(const JsonValue& at, const std::string& key) {
+  if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos)
+    at.fail(text::inQuotes(key) + " is not a problem-file key (dotted, e.g. \"mesh.intervals\")");
+}
+
+// A setting key's value: a string that is a problem-file key.
+std::string settingKey(const JsonValue& v) {
+  const std::string key = v.text();
+  checkSettingKey(v, key);
+  return key;
+}
+
+std::vector<StudySetting> settingsOf(const JsonValue& object) {
+  if (!object.isObject()) object.fail("must be an object {\"problem.key\": value, ...}");
   std::vector<StudySetting> out;
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    if (it.key().empty() || it.key().front() == '.' || it.key().back() == '.' ||
-        it.key().find("..") != std::string::npos)
-      fail(file, where + "." + it.key(), "is not a problem-file key (dotted, e.g. \"mesh.intervals\")");
-    out.push_back({it.key(), it.value().dump()});
+  for (const std::string& key : object.keys()) {
+    checkSettingKey(object[key], key);
+    out.push_back({key, object[key].raw().dump()});
   }
   return out;
 }
@@ -124,11 +121,14 @@ StudyRun bisectionRun(const Study& s, int chain, int i) {
   return run;
 }
 
-void checkName(const std::string& file, const std::string& where, const std::string& name) {
-  if (name.empty() || name == "." || name == "..") fail(file, where, "a run needs a name");
+// A run's name, a folder's name: DIR/runs/NAME.
+std::string runName(const JsonValue& v) {
+  const std::string name = v.text();
+  if (name.empty() || name == "." || name == "..") v.fail("a run needs a name");
   for (const char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_'))
-      fail(file, where, "\"" + name + "\": a run name may hold letters, digits, '.', '-' and '_' only");
+      v.fail("\"" + name + "\": a run name may hold letters, digits, '.', '-' and '_' only");
+  return name;
 }
 
 }  // namespace
@@ -185,150 +185,135 @@ std::string composeRunProblem(const Study& study, const StudyRun& run, const std
 }
 
 Study readStudyText(const std::string& text, const std::string& source, const std::string& folder) {
-  const json j = parseStrictJson(source, text);
-  allowOnly(source, j, "", {"comment", "problem", "set", "runs", "grid", "ladder", "bisection", "report"});
+  const JsonDocument doc(source, text, "study file");
+  const JsonValue j = doc.root();
+  if (!j.isObject()) j.fail("must be a JSON object");
+  j.allowOnly({"problem", "set", "runs", "grid", "ladder", "bisection", "report"});
   Study s;
   s.file = source;
-  if (!j.contains("problem")) fail(source, "problem", "missing: a problem file's path or the problem as an object");
-  const json& p = j.at("problem");
-  if (p.is_string()) {
-    const fs::path path = fs::path(folder) / p.get<std::string>();
+  const JsonValue p = j.required("problem", "a problem file's path or the problem as an object");
+  if (p.isString()) {
+    const fs::path path = fs::path(folder) / p.text();
     s.problem = problemWithAbsolutePaths(readInputFile(path.string(), "problem file"), path.string(),
                                          path.parent_path().string());
-  } else if (p.is_object()) {
-    s.problem = problemWithAbsolutePaths(p.dump(), source + " (problem)", folder);
+  } else if (p.isObject()) {
+    s.problem = problemWithAbsolutePaths(p.raw().dump(), source + " (problem)", folder);
   } else {
-    fail(source, "problem", "must be a problem file's path or the problem as an object");
+    p.fail("must be a problem file's path or the problem as an object");
   }
-  if (j.contains("set")) s.common = settingsOf(source, j.at("set"), "set");
+  if (j.has("set")) s.common = settingsOf(j["set"]);
 
   int kinds = 0;
-  for (const char* k : {"runs", "grid", "ladder", "bisection"}) kinds += j.contains(k) ? 1 : 0;
-  if (kinds != 1) fail(source, "", "needs exactly one of \"runs\", \"grid\", \"ladder\" and \"bisection\"");
+  for (const char* k : {"runs", "grid", "ladder", "bisection"}) kinds += j.has(k) ? 1 : 0;
+  if (kinds != 1) j.fail("needs exactly one of \"runs\", \"grid\", \"ladder\" and \"bisection\"");
 
   std::set<std::string> swept;
-  if (j.contains("runs")) {
+  if (j.has("runs")) {
     s.kind = StudyKind::Runs;
-    const json& list = j.at("runs");
-    if (!list.is_array() || list.empty()) fail(source, "runs", "must be a non-empty list of {\"name\", \"set\"}");
+    const JsonValue list = j["runs"];
+    if (!list.isArray() || list.size() == 0) list.fail("must be a non-empty list of {\"name\", \"set\"}");
     for (size_t i = 0; i < list.size(); ++i) {
-      const std::string where = "runs[" + std::to_string(i) + "]";
-      if (!list[i].is_object()) fail(source, where, "must be an object {\"name\": ..., \"set\": {...}}");
-      allowOnly(source, list[i], where, {"name", "set", "warm_start_from", "comment"});
+      const JsonValue r = list[i];
+      if (!r.isObject()) r.fail("must be an object {\"name\": ..., \"set\": {...}}");
+      r.allowOnly({"name", "set", "warm_start_from"});
       StudyRun run;
-      if (!list[i].contains("name") || !list[i].at("name").is_string()) fail(source, where + ".name", "missing");
-      run.name = list[i].at("name").get<std::string>();
-      checkName(source, where + ".name", run.name);
-      if (list[i].contains("set")) run.settings = settingsOf(source, list[i].at("set"), where + ".set");
-      if (list[i].contains("warm_start_from")) {
+      run.name = runName(r.required("name"));
+      if (r.has("set")) run.settings = settingsOf(r["set"]);
+      if (r.has("warm_start_from")) {
         // An earlier run only: the order of the list is the order of the
         // dependencies, so there can be no cycle.
-        const json& from = list[i].at("warm_start_from");
-        const bool earlier = from.is_string() && std::any_of(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) {
-                               return r.name == from.get<std::string>();
+        const JsonValue from = r["warm_start_from"];
+        const bool earlier = from.isString() && std::any_of(s.runs.begin(), s.runs.end(), [&](const StudyRun& e) {
+                               return e.name == from.text();
                              });
-        if (!earlier) fail(source, where + ".warm_start_from", "must name a run listed before this one");
-        run.warmStartFrom = from.get<std::string>();
+        if (!earlier) from.fail("must name a run listed before this one");
+        run.warmStartFrom = from.text();
       }
       for (const StudySetting& st : run.settings) swept.insert(st.key);
       s.runs.push_back(run);
     }
-  } else if (j.contains("grid")) {
+  } else if (j.has("grid")) {
     s.kind = StudyKind::Grid;
-    const json& grid = j.at("grid");
-    if (!grid.is_object() || grid.empty()) fail(source, "grid", "must be an object {\"key\": [values], ...}");
+    const JsonValue grid = j["grid"];
+    if (!grid.isObject() || grid.size() == 0) grid.fail("must be an object {\"key\": [values], ...}");
     s.runs = {StudyRun{}};
-    for (auto it = grid.begin(); it != grid.end(); ++it) {
-      if (!it.value().is_array() || it.value().empty())
-        fail(source, "grid." + it.key(), "must be a non-empty list of values");
-      settingsOf(source, json::object({{it.key(), 0}}), "grid");  // the key's form
-      swept.insert(it.key());
+    for (const std::string& key : grid.keys()) {
+      const JsonValue values = grid[key];
+      if (!values.isArray() || values.size() == 0) values.fail("must be a non-empty list of values");
+      checkSettingKey(values, key);
+      swept.insert(key);
       std::vector<StudyRun> product;
       for (const StudyRun& r : s.runs)
-        for (const json& v : it.value()) {
+        for (const json& v : values.raw()) {
           StudyRun next = r;
-          next.name += (next.name.empty() ? "" : "_") + shortKey(it.key()) + "_" + valueLabel(v.dump());
-          next.settings.push_back({it.key(), v.dump()});
+          next.name += (next.name.empty() ? "" : "_") + shortKey(key) + "_" + valueLabel(v.dump());
+          next.settings.push_back({key, v.dump()});
           product.push_back(next);
         }
       s.runs = product;
     }
-  } else if (j.contains("ladder")) {
+  } else if (j.has("ladder")) {
     s.kind = StudyKind::Ladder;
-    const json& l = j.at("ladder");
-    if (!l.is_object()) fail(source, "ladder", "must be an object {\"key\", \"start\", \"step\", ...}");
-    allowOnly(source, l, "ladder", {"key", "start", "step", "until", "max_runs", "stop_if", "comment"});
-    if (!l.contains("key") || !l.at("key").is_string()) fail(source, "ladder.key", "missing: the key raised");
-    s.ladder.key = l.at("key").get<std::string>();
-    settingsOf(source, json::object({{s.ladder.key, 0}}), "ladder.key");
-    s.ladder.start = number(source, l, "start", "ladder");
-    s.ladder.step = number(source, l, "step", "ladder");
-    if (!(s.ladder.step > 0.0)) fail(source, "ladder.step", "must be positive (the ladder raises its key)");
-    if (l.contains("until")) {
-      s.ladder.until = number(source, l, "until", "ladder");
-      if (s.ladder.until < s.ladder.start) fail(source, "ladder.until", "is below ladder.start");
+    const JsonValue l = j["ladder"];
+    if (!l.isObject()) l.fail("must be an object {\"key\", \"start\", \"step\", ...}");
+    l.allowOnly({"key", "start", "step", "until", "max_runs", "stop_if"});
+    s.ladder.key = settingKey(l.required("key", "the key raised"));
+    s.ladder.start = l.required("start").number();
+    s.ladder.step = l.required("step").number(ValueRange::positive());
+    if (l.has("until")) {
+      s.ladder.until = l["until"].number();
+      if (s.ladder.until < s.ladder.start) l.fail("until", "is below ladder.start");
     }
-    if (l.contains("max_runs")) {
-      if (!l.at("max_runs").is_number_integer() || l.at("max_runs").get<std::int64_t>() < 1 ||
-          l.at("max_runs").get<std::int64_t>() > 100000)
-        fail(source, "ladder.max_runs", "must be a whole number from 1 to 100000");
-      s.ladder.maxRuns = l.at("max_runs").get<int>();
-    }
-    if (l.contains("stop_if")) {
-      const json& rules = l.at("stop_if");
-      if (!rules.is_object()) fail(source, "ladder.stop_if", "must be {\"metric\": {\">\": value}, ...}");
-      for (auto it = rules.begin(); it != rules.end(); ++it) {
-        const std::string where = "ladder.stop_if." + it.key();
-        if (!it.value().is_object() || it.value().empty()) fail(source, where, "must be {\"OP\": value}, OP > >= < <=");
-        allowOnly(source, it.value(), where, {">", ">=", "<", "<="});
-        for (auto op = it.value().begin(); op != it.value().end(); ++op)
-          s.ladder.stopIf.push_back({it.key(), op.key(), number(source, it.value(), op.key(), where)});
+    s.ladder.maxRuns = l.wholeNumber("max_runs", s.ladder.maxRuns, ValueRange::between(1, 100000, "runs of the ladder"));
+    if (l.has("stop_if")) {
+      const JsonValue rules = l["stop_if"];
+      if (!rules.isObject()) rules.fail("must be {\"metric\": {\">\": value}, ...}");
+      for (const std::string& metric : rules.keys()) {
+        const JsonValue rule = rules[metric];
+        if (!rule.isObject() || rule.size() == 0) rule.fail("must be {\"OP\": value}, OP > >= < <=");
+        rule.allowOnly({">", ">=", "<", "<="});
+        for (const std::string& op : rule.keys()) s.ladder.stopIf.push_back({metric, op, rule[op].number()});
       }
     }
     swept.insert(s.ladder.key);
   } else {
     s.kind = StudyKind::Bisection;
-    const json& b = j.at("bisection");
-    if (!b.is_object()) fail(source, "bisection", "must be an object {\"over\", \"key\", \"lower\", \"upper\", ...}");
-    allowOnly(source, b, "bisection", {"over", "key", "lower", "upper", "resolution", "find", "comment"});
-    if (!b.contains("over") || !b.at("over").is_object()) fail(source, "bisection.over", "missing: {\"key\", \"values\"}");
-    const json& over = b.at("over");
-    allowOnly(source, over, "bisection.over", {"key", "values"});
-    if (!over.contains("key") || !over.at("key").is_string()) fail(source, "bisection.over.key", "missing");
-    s.bisection.overKey = over.at("key").get<std::string>();
-    settingsOf(source, json::object({{s.bisection.overKey, 0}}), "bisection.over.key");
-    if (!over.contains("values") || !over.at("values").is_array() || over.at("values").empty())
-      fail(source, "bisection.over.values", "must be a non-empty list");
-    for (const json& v : over.at("values")) {
+    const JsonValue b = j["bisection"];
+    if (!b.isObject()) b.fail("must be an object {\"over\", \"key\", \"lower\", \"upper\", ...}");
+    b.allowOnly({"over", "key", "lower", "upper", "resolution", "find"});
+    const JsonValue over = b.required("over", "{\"key\", \"values\"}");
+    if (!over.isObject()) over.fail("must be {\"key\", \"values\"}");
+    over.allowOnly({"key", "values"});
+    s.bisection.overKey = settingKey(over.required("key"));
+    const JsonValue values = over["values"];
+    if (!values.isArray() || values.size() == 0) values.fail("must be a non-empty list");
+    for (const json& v : values.raw()) {
       // Each value's runs have their own names, hence folders.
       for (const std::string& earlier : s.bisection.overValues)
         if (valueLabel(earlier) == valueLabel(v.dump()))
-          fail(source, "bisection.over.values", v.dump() + " appears twice (or names the same runs as " + earlier + ")");
+          values.fail(v.dump() + " appears twice (or names the same runs as " + earlier + ")");
       s.bisection.overValues.push_back(v.dump());
     }
-    if (!b.contains("key") || !b.at("key").is_string()) fail(source, "bisection.key", "missing: the key searched");
-    s.bisection.key = b.at("key").get<std::string>();
-    settingsOf(source, json::object({{s.bisection.key, 0}}), "bisection.key");
-    if (s.bisection.key == s.bisection.overKey) fail(source, "bisection.key", "is also bisection.over.key");
-    s.bisection.lower = number(source, b, "lower", "bisection");
-    s.bisection.upper = number(source, b, "upper", "bisection");
-    s.bisection.resolution = number(source, b, "resolution", "bisection");
+    s.bisection.key = settingKey(b.required("key", "the key searched"));
+    if (s.bisection.key == s.bisection.overKey) b.fail("key", "is also bisection.over.key");
+    s.bisection.lower = b.required("lower").number();
+    s.bisection.upper = b.required("upper").number();
+    s.bisection.resolution = b.required("resolution").number(ValueRange::positive());
     if (!(s.bisection.lower < s.bisection.upper))
-      fail(source, "bisection", "the bracket [lower, upper] is empty: lower must be below upper");
-    if (!(s.bisection.resolution > 0.0)) fail(source, "bisection.resolution", "must be positive");
-    const std::string find = b.value("find", std::string("smallest"));
-    if (find != "smallest" && find != "largest") fail(source, "bisection.find", "must be \"smallest\" or \"largest\"");
-    s.bisection.smallest = find == "smallest";
+      b.fail("the bracket [lower, upper] is empty: lower must be below upper");
+    s.bisection.smallest = b.choice("find", "smallest", {"smallest", "largest"}) == "smallest";
     swept.insert(s.bisection.overKey);
     swept.insert(s.bisection.key);
   }
   s.sweptKeys.assign(swept.begin(), swept.end());
-  if (j.contains("report")) {
-    s.report = parseRunComparisonReport(j.at("report").dump(), source);
+  if (j.has("report")) {
+    s.report = readRunComparisonReport(j["report"]);
     if (s.kind == StudyKind::Runs)
-      for (const std::string* name : {&s.report->reference, &s.report->highlight})
-        if (!name->empty() && std::none_of(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) { return r.name == *name; }))
-          fail(source, name == &s.report->reference ? "report.reference" : "report.highlight", "names no run of the study: " + *name);
+      for (const char* key : {"reference", "highlight"}) {
+        const std::string& name = std::string(key) == "reference" ? s.report->reference : s.report->highlight;
+        if (!name.empty() && std::none_of(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) { return r.name == name; }))
+          j["report"].fail(key, "names no run of the study: " + name);
+      }
   }
 
   // Every run known in advance, composed and read as a problem: a setting
@@ -345,11 +330,11 @@ Study readStudyText(const std::string& text, const std::string& source, const st
   std::set<std::string> names;
   for (const StudyRun& run : check) {
     if (s.kind != StudyKind::Bisection && !names.insert(run.name).second)
-      fail(source, "", "two runs are named " + run.name);
+      j.fail("two runs are named " + run.name);
     readProblemText(composeRunProblem(s, run, ""), source + " (run " + run.name + ")", folder);
   }
 
-  json canonical = j;
+  json canonical = j.raw();
   canonical["problem"] = json::parse(s.problem);
   s.canonical = canonical.dump(2) + "\n";
   return s;

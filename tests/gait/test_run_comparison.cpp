@@ -233,7 +233,7 @@ TEST(RunComparison, ReportSettingsAreReadStrictly) {
     }
   };
   expectError(R"({"peak_too_peak": ["x"]})", "report.peak_too_peak");
-  expectError(R"({"samples": 2})", "from 8 to 100000");
+  expectError(R"({"samples": 2})", "at least 8 and at most 100000");
   expectError(R"({"phase_lags": [{"label": "x", "a": "q"}]})", "report.phase_lags[0].b");
   expectError(R"({"phase_lags": [{"label": "x", "a": "-", "b": "q"}]})", "names no coordinate");
   expectError(R"({"momentum_axes": ["w"]})", "not \"w\"");
