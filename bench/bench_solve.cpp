@@ -85,7 +85,7 @@ std::vector<Problem> problems() {
   p.push_back({"tinamou-simple", 10, [](GaitRun& s) {
                  s.modelFile = "tinamou/tinamou.urdf";
                  s.problem.targetSpeed = 2.62;
-                 s.problem.muscles.model = predgait::gait::MuscleModel::Simple;
+                 s.problem.muscles.model = "simple";
                  s.problem.muscles.simpleMaxForceBodyWeights = 2.15;
                  s.problem.muscles.simplePassiveStiffness = 2.0;
                  return true;

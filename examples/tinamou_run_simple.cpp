@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   c.defaultOut = "results/tinamou_run_simple";
   c.study.modelFile = "tinamou/tinamou.urdf";
   c.study.problem.targetSpeed = 2.62;
-  c.study.problem.muscles.model = predgait::gait::MuscleModel::Simple;
+  c.study.problem.muscles.model = "simple";
   c.study.problem.muscles.simpleMaxForceBodyWeights = 2.15;
   c.study.problem.muscles.simplePassiveStiffness = 2.0;
   c.study.meshIntervals = 50;

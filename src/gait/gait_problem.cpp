@@ -63,7 +63,7 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
       n_(model.numCoordinates()),
       m_(dynamics_.numMuscles()),
       k_(dynamics_.numMotors()),
-      numTendon_(dynamics_.numTendonStates()) {
+      numMtuStates_(dynamics_.numMtuStates()) {
   requireFinitePositive(settings_.targetSpeed, "the target speed");
   forward_ = model.findCoordinate(settings_.forwardCoordinate);
   if (forward_ < 0)
@@ -236,9 +236,16 @@ void GaitProblem::declareVariables() {
     addState(c.name + "_speed", overridden(settings_.speedBounds, c.name, b));
   }
   for (const auto& mu : dynamics_.muscles()) addState(mu.name + "_activation", ocp::Bounds(settings_.minActivation, 1.0));
-  for (int i = 0; i < m_; ++i)
-    if (compliant(i))
-      addState(dynamics_.muscles()[i].name + "_tendon_force", ocp::Bounds(0.0, settings_.maxNormTendonForce));
+  // The MTU model's own states, kind by kind (the slots' order), and below
+  // their rates in the same order.
+  const MtuModel& mtu = dynamics_.mtuModel();
+  for (int kind = 0; kind < mtu.numStateKinds(); ++kind)
+    for (int i = 0; i < m_; ++i)
+      if (dynamics_.mtuStateSlot(i, kind) >= 0) {
+        const MtuState s = mtu.state(i, kind, settings_);
+        const int x = addState(dynamics_.muscles()[i].name + s.suffix, s.bounds);
+        if (s.scale) setStateScale(x, *s.scale);
+      }
   for (const auto& mo : dynamics_.motors()) addState(mo.name + "_activation", ocp::Bounds(-1.0, 1.0));
 
   for (int j = 0; j < n_; ++j) {
@@ -250,10 +257,13 @@ void GaitProblem::declareVariables() {
   for (const auto& mu : dynamics_.muscles())
     addControl(mu.name + "_activation_rate",
                ocp::Bounds(-1.0 / mu.timeConstants.deactivation, 1.0 / mu.timeConstants.activation));
-  for (int i = 0; i < m_; ++i)
-    if (compliant(i))
-      addControl(dynamics_.muscles()[i].name + "_tendon_force_rate",
-                 ocp::Bounds(-settings_.maxNormTendonForceRate, settings_.maxNormTendonForceRate));
+  for (int kind = 0; kind < mtu.numStateKinds(); ++kind)
+    for (int i = 0; i < m_; ++i)
+      if (dynamics_.mtuStateSlot(i, kind) >= 0) {
+        const MtuState s = mtu.state(i, kind, settings_);
+        const int u = addControl(dynamics_.muscles()[i].name + s.suffix + "_rate", s.rateBounds);
+        if (s.rateScale) setControlScale(u, *s.rateScale);
+      }
   for (const auto& mo : dynamics_.motors()) addControl(mo.name + "_excitation", ocp::Bounds(-1.0, 1.0));
   setFinalTimeBounds(ocp::Bounds(settings_.minDuration, settings_.maxDuration));
 
@@ -262,8 +272,7 @@ void GaitProblem::declareVariables() {
   for (int j = 0; j < n_; ++j) f.add(qState(j), nodeX(qdotState(j)));
   for (int j = 0; j < n_; ++j) f.add(qdotState(j), nodeU(qddotControl(j)));
   for (int i = 0; i < m_; ++i) f.add(activationState(i), nodeU(activationRateControl(i)));
-  for (int i = 0; i < m_; ++i)
-    if (compliant(i)) f.add(tendonState(i), nodeU(tendonRateControl(i)));
+  for (int slot = 0; slot < numMtuStates_; ++slot) f.add(mtuStateOfSlot(slot), nodeU(mtuRateControlOfSlot(slot)));
   for (int k = 0; k < k_; ++k) {
     fMotorA_.push_back(f.add(motorState(k), nodeX(motorState(k))));
     fMotorE_.push_back(f.add(motorState(k), nodeU(motorControl(k))));
@@ -333,7 +342,8 @@ void GaitProblem::declareBoundary() {
   for (int i = 0; i < m_; ++i) {
     const int p = dynamics_.muscles()[i].mirror;
     stateMirror_[activationState(i)] = activationState(p);
-    if (compliant(i)) stateMirror_[tendonState(i)] = tendonState(p);
+    for (int kind = 0; kind < dynamics_.mtuModel().numStateKinds(); ++kind)
+      if (dynamics_.mtuStateSlot(i, kind) >= 0) stateMirror_[mtuState(i, kind)] = mtuState(p, kind);
   }
   for (int k = 0; k < k_; ++k) {
     const auto& mo = dynamics_.motors()[k];
@@ -350,7 +360,8 @@ void GaitProblem::declareBoundary() {
   for (int i = 0; i < m_; ++i) {
     const int p = dynamics_.muscles()[i].mirror;
     controlMirror_[activationRateControl(i)] = activationRateControl(p);
-    if (compliant(i)) controlMirror_[tendonRateControl(i)] = tendonRateControl(p);
+    for (int kind = 0; kind < dynamics_.mtuModel().numStateKinds(); ++kind)
+      if (dynamics_.mtuStateSlot(i, kind) >= 0) controlMirror_[mtuRateControl(i, kind)] = mtuRateControl(p, kind);
   }
   for (int k = 0; k < k_; ++k) {
     controlMirror_[motorControl(k)] = motorControl(dynamics_.motors()[k].mirror);
@@ -395,6 +406,16 @@ void GaitProblem::declareBoundary() {
   setObjectiveHessianSparsity(std::move(phi));
 }
 
+int GaitProblem::mtuInputColumn(int i, int input) const {
+  const std::vector<int>& slots = dynamics_.mtuStates(i);
+  const int S = static_cast<int>(slots.size());
+  if (input == kMtuActivation) return nodeX(activationState(i));
+  if (input >= kMtuFirstState && input < kMtuFirstState + S) return nodeX(mtuStateOfSlot(slots[input - kMtuFirstState]));
+  if (input >= kMtuFirstState + S && input < kMtuFirstState + 2 * S)
+    return nodeU(mtuRateControlOfSlot(slots[input - kMtuFirstState - S]));
+  return -1;
+}
+
 std::unique_ptr<ocp::Workspace> GaitProblem::createWorkspace() const {
   return std::make_unique<GaitWorkspace>(dynamics_);
 }
@@ -406,18 +427,17 @@ void GaitProblem::evaluateNode(const ocp::NodeInput& in, ocp::NodeOutput& out, o
     for (int j = 0; j < n_; ++j) out.f[qState(j)] = x[qdotState(j)];
     for (int j = 0; j < n_; ++j) out.f[qdotState(j)] = u[qddotControl(j)];
     for (int i = 0; i < m_; ++i) out.f[activationState(i)] = u[activationRateControl(i)];
-    for (int i = 0; i < m_; ++i)
-      if (compliant(i)) out.f[tendonState(i)] = u[tendonRateControl(i)];
+    for (int slot = 0; slot < numMtuStates_; ++slot) out.f[mtuStateOfSlot(slot)] = u[mtuRateControlOfSlot(slot)];
     for (int k = 0; k < k_; ++k) {
       const double tau = dynamics_.motors()[k].timeConstant;
       out.f[motorState(k)] = (u[motorControl(k)] - x[motorState(k)]) / tau;
     }
   }
   if (out.fJac) {
-    // The entries in declaration order: q rows, qdot rows, a, F~, motors.
+    // The entries in declaration order: q rows, qdot rows, a, MTU states, motors.
     int e = 0;
     for (int j = 0; j < 2 * n_; ++j) out.fJac[e++] = 1.0;
-    for (int i = 0; i < m_ + numTendon_; ++i) out.fJac[e++] = 1.0;
+    for (int i = 0; i < m_ + numMtuStates_; ++i) out.fJac[e++] = 1.0;
     for (int k = 0; k < k_; ++k) {
       const double tau = dynamics_.motors()[k].timeConstant;
       out.fJac[fMotorA_[k]] = -1.0 / tau;
@@ -434,8 +454,8 @@ void GaitProblem::evaluateNode(const ocp::NodeInput& in, ocp::NodeOutput& out, o
   mi.qdot = x + qdotState(0);
   mi.qddot = u + qddotControl(0);
   mi.activation = x + activationState(0);
-  mi.normTendonForce = x + 2 * n_ + m_;  // the tendon states, by slot
-  mi.normTendonForceRate = u + n_ + m_;
+  mi.mtuStates = x + mtuStateOfSlot(0);  // by slot
+  mi.mtuStateRates = u + mtuRateControlOfSlot(0);
   mi.motorActivation = x + motorState(0);
   // Goals need the kinematics, MTU geometry and passive torques too; the
   // partial blocks only the path Jacobian.
@@ -548,17 +568,18 @@ ocp::Trajectory GaitProblem::coldStart() const {
     }
     for (int i = 0; i < m_; ++i) t.states(r, activationState(i)) = 0.1;
   }
-  {
-    // Tendon forces in equilibrium with a = 0.1 at the default posture.
-    for (int i = 0; i < m_; ++i) {
-      if (!compliant(i)) continue;
-      const auto& mu = dynamics_.muscles()[i];
-      Eigen::VectorXd qs(mu.coordinates.size());
-      for (size_t j = 0; j < mu.coordinates.size(); ++j) qs[j] = q[mu.coordinates[j]];
-      const double f = muscle::equilibriumNormTendonForce(mu.hill, mu.polynomial.value(qs), 0.0, 0.1, 0.0, 0.0,
-                                                          settings_.maxNormTendonForce);
-      t.states.col(tendonState(i)).setConstant(f);
-    }
+  // The MTU model's own states as it starts them with a = 0.1 at the
+  // default posture (Hill: tendon forces in equilibrium).
+  std::vector<double> own;
+  for (int i = 0; i < m_; ++i) {
+    const std::vector<int>& slots = dynamics_.mtuStates(i);
+    if (slots.empty()) continue;
+    const auto& mu = dynamics_.muscles()[i];
+    Eigen::VectorXd qs(mu.coordinates.size());
+    for (size_t j = 0; j < mu.coordinates.size(); ++j) qs[j] = q[mu.coordinates[j]];
+    own.assign(slots.size(), 0.0);
+    dynamics_.mtuModel().coldStart(i, mu.polynomial.value(qs), 0.1, settings_, own.data());
+    for (size_t s = 0; s < slots.size(); ++s) t.states.col(mtuStateOfSlot(slots[s])).setConstant(own[s]);
   }
   return t;
 }

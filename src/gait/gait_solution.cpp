@@ -5,6 +5,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/gait/goals/metabolic_energy_goal.hpp"
+#include "predgait/gait/mtu_models/hill_mtu_model.hpp"
 #include "predgait/multibody/centroidal_momentum.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
@@ -108,7 +109,10 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
   s.accelerations = makeTable("accelerations", accNames, time);
   s.activations = makeTable("activations", muscleNames, time);
   s.excitations = makeTable("excitations", muscleNames, time);
-  s.normTendonForces = makeTable("normalized_tendon_forces", muscleNames, time);
+  const MtuModel& mtu = dyn.mtuModel();
+  const std::vector<MtuOutput> mtuOutputs = mtu.outputs();
+  for (const MtuOutput& o : mtuOutputs) s.mtuOutputs.push_back(makeTable(o.table, muscleNames, time));
+  std::vector<double> outputValues(mtuOutputs.size());
   s.muscleForces = makeTable("muscle_forces", muscleNames, time);
   s.motorActivations = makeTable("motor_activations", motorNames, time);
   s.motorTorques = makeTable("motor_torques", motorNames, time);
@@ -151,14 +155,12 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
   }
   Eigen::VectorXd mtpExternal = Eigen::VectorXd::Zero(rows);
   // The metabolic rate: the objective's metabolic_energy goal (its
-  // parameters), or PredSim's defaults where every MTU is Hill-type.
+  // parameters), or PredSim's defaults where the MTUs are Hill-type.
   const MetabolicEnergyGoal* metabolic = nullptr;
   for (int k = 0; k < problem.numGoals() && !metabolic; ++k)
     metabolic = dynamic_cast<const MetabolicEnergyGoal*>(&problem.goal(k));
   MetabolicEnergyGoal defaultMetabolic;
-  bool allHill = m > 0;
-  for (int i = 0; i < m; ++i) allHill = allHill && dyn.kind(i) != MusculoskeletalDynamics::MtuKind::Simple;
-  if (!metabolic && allHill) {
+  if (!metabolic && m > 0 && dynamic_cast<const HillMtuModel*>(&mtu)) {
     defaultMetabolic.bind(problem);
     metabolic = &defaultMetabolic;
   }
@@ -171,10 +173,8 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
     in.qdot = xr.data() + problem.qdotState(0);
     in.qddot = ur.data() + problem.qddotControl(0);
     in.activation = xr.data() + problem.activationState(0);
-    // The tendon states follow the activations (by tendon slot), the rates
-    // the activation rates.
-    in.normTendonForce = xr.data() + problem.activationState(0) + m;
-    in.normTendonForceRate = ur.data() + problem.activationRateControl(0) + m;
+    in.mtuStates = xr.data() + problem.mtuStateOfSlot(0);  // by slot
+    in.mtuStateRates = ur.data() + problem.mtuRateControlOfSlot(0);
     in.motorActivation = xr.data() + problem.motorState(0);
     dyn.evaluate(in, d, false);
     if (metabolic) metabolicRate[r] = metabolic->totalRate(GaitNode{problem, xr.data(), ur.data(), d});
@@ -188,10 +188,8 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
       const double adot = ur[problem.activationRateControl(i)];
       s.activations.values(r, i) = a;
       s.excitations.values(r, i) = muscle::excitationFromActivation(dyn.muscles()[i].timeConstants, a, adot).excitation;
-      const int slot = dyn.tendonSlot(i);
-      const double fmax = dyn.kind(i) == MusculoskeletalDynamics::MtuKind::Simple ? dyn.muscles()[i].simple.maxIsometricForce
-                                                                                 : dyn.muscles()[i].hill.maxIsometricForce;
-      s.normTendonForces.values(r, i) = slot >= 0 ? in.normTendonForce[slot] : d.muscleForce[i] / fmax;
+      mtu.evaluateOutputs(i, d.mtuInputs[i].data(), d.mtu[i], outputValues.data());
+      for (size_t o = 0; o < outputValues.size(); ++o) s.mtuOutputs[o].values(r, i) = outputValues[o];
       s.muscleForces.values(r, i) = d.muscleForce[i];
     }
     for (int q = 0; q < k; ++q) {

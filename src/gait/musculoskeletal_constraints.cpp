@@ -1,11 +1,14 @@
 #include "musculoskeletal_constraints.hpp"
 
+#include <algorithm>
+
 #include "predgait/gait/gait_problem.hpp"
 
 namespace predgait::gait {
 
 std::string MusculoskeletalConstraints::formula() const {
-  return "ID(q, q̇, q̈; contact) - Σ r F - τ_passive - τ_motor = 0; tendon equilibrium = 0; 0 <= e <= 1";
+  return "ID(q, q̇, q̈; contact) - Σ r F - τ_passive - τ_motor = 0; MTU residuals (Hill: tendon equilibrium) = 0; "
+         "0 <= e <= 1";
 }
 
 void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
@@ -28,7 +31,6 @@ void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
   q_.assign(n_ * n_, -1);
   qdot_.assign(n_ * n_, -1);
   qddot_.assign(n_ * n_, -1);
-  muscleState_.assign(n_ * m_, -1);
   motor_.assign(n_ * k_, -1);
   for (int j = 0; j < n_; ++j) {
     for (int c = 0; c < n_; ++c)
@@ -38,33 +40,40 @@ void MusculoskeletalConstraints::bind(const GaitProblem& problem) {
     for (int c = 0; c < n_; ++c)
       if (pa(j, c)) qddot_[j * n_ + c] = add(j, problem.nodeU(problem.qddotControl(c)));
   }
+  // F's own variables (a, the MTU's states; l and v enter through q, qdot).
+  force_.assign(m_, {});
   for (int i = 0; i < m_; ++i)
     for (int c : dyn.muscles()[i].coordinates)
-      muscleState_[c * m_ + i] =
-          add(c, problem.nodeX(problem.compliant(i) ? problem.tendonState(i) : problem.activationState(i)));
+      for (int input : dyn.forceInputs(i)) {
+        const int col = problem.mtuInputColumn(i, input);
+        if (col >= 0) force_[i].push_back({c, input, add(c, col)});
+      }
   for (int k = 0; k < k_; ++k) {
     const int c = dyn.motors()[k].coordinate;
     motor_[c * k_ + k] = add(c, problem.nodeX(problem.motorState(k)));
   }
 
-  rowTendon_ = static_cast<int>(rows_.size());
-  tendonRow_.assign(m_, -1);
-  tendonQ_.assign(m_, {});
-  tendonQdot_.assign(m_, {});
-  tendonA_.assign(m_, -1);
-  tendonF_.assign(m_, -1);
-  tendonFdot_.assign(m_, -1);
+  rowMtu_ = static_cast<int>(rows_.size());
+  residual_.clear();
   for (int i = 0; i < m_; ++i) {
-    if (!problem.compliant(i)) continue;
     const auto& mu = dyn.muscles()[i];
-    const int row = static_cast<int>(rows_.size());
-    rows_.push_back({"tendon equilibrium " + mu.name, ocp::Bounds::fixed(0.0), 1.0});
-    for (int c : mu.coordinates) tendonQ_[i].push_back({c, add(row, problem.nodeX(problem.qState(c)))});
-    for (int c : mu.coordinates) tendonQdot_[i].push_back({c, add(row, problem.nodeX(problem.qdotState(c)))});
-    tendonRow_[i] = row;
-    tendonA_[i] = add(row, problem.nodeX(problem.activationState(i)));
-    tendonF_[i] = add(row, problem.nodeX(problem.tendonState(i)));
-    tendonFdot_[i] = add(row, problem.nodeU(problem.tendonRateControl(i)));
+    for (int r = 0; r < static_cast<int>(dyn.mtuResiduals(i).size()); ++r) {
+      const MtuResidual& t = dyn.mtuResiduals(i)[r];
+      const int row = static_cast<int>(rows_.size());
+      rows_.push_back({t.name + " " + mu.name, ocp::Bounds::fixed(0.0), t.scale});
+      ResidualEntries e{i, r, {}, {}, {}};
+      const std::vector<int>& inputs = dyn.residualInputs(i, r);
+      auto uses = [&](int input) { return std::find(inputs.begin(), inputs.end(), input) != inputs.end(); };
+      if (uses(kMtuLength) || uses(kMtuLengtheningSpeed))
+        for (int c : mu.coordinates) e.q.push_back({c, add(row, problem.nodeX(problem.qState(c)))});
+      if (uses(kMtuLengtheningSpeed))
+        for (int c : mu.coordinates) e.qdot.push_back({c, add(row, problem.nodeX(problem.qdotState(c)))});
+      for (int input : inputs) {
+        const int col = problem.mtuInputColumn(i, input);
+        if (col >= 0) e.own.push_back({input, add(row, col)});
+      }
+      residual_.push_back(std::move(e));
+    }
   }
 
   rowActivation_ = static_cast<int>(rows_.size());
@@ -91,8 +100,7 @@ void MusculoskeletalConstraints::evaluate(const GaitNode& node, double* g, doubl
   const GaitProblem& problem = node.problem;
   const auto& muscles = problem.dynamics().muscles();
   for (int j = 0; j < n_; ++j) g[j] = d.skeletalResidual[j];
-  for (int i = 0; i < m_; ++i)
-    if (tendonRow_[i] >= 0) g[tendonRow_[i]] = d.tendonResidual[i];
+  for (int r = 0; r < d.mtuResidual.size(); ++r) g[rowMtu_ + r] = d.mtuResidual[r];
   for (int i = 0; i < m_; ++i) {
     const auto c = muscle::activationConstraints(muscles[i].timeConstants, node.x[problem.activationState(i)],
                                                  node.u[problem.activationRateControl(i)]);
@@ -113,20 +121,19 @@ void MusculoskeletalConstraints::evaluate(const GaitNode& node, double* g, doubl
       if (qdot_[e] >= 0) J[qdot_[e]] = d.dR_dqdot(j, c);
       if (qddot_[e] >= 0) J[qddot_[e]] = d.dR_dqddot(j, c);
     }
-  for (int j = 0; j < n_; ++j)
-    for (int i = 0; i < m_; ++i)
-      if (muscleState_[j * m_ + i] >= 0)
-        J[muscleState_[j * m_ + i]] = problem.compliant(i) ? d.dR_dNormTendonForce(j, i) : d.dR_dActivation(j, i);
+  const MusculoskeletalDynamics& dyn = problem.dynamics();
+  for (int i = 0; i < m_; ++i)
+    for (const ForceEntry& f : force_[i])
+      J[f.entry] = f.input == kMtuActivation ? d.dR_dActivation(f.coordinate, i)
+                                             : d.dR_dMtuState(f.coordinate, dyn.mtuStates(i)[f.input - kMtuFirstState]);
   for (int j = 0; j < n_; ++j)
     for (int k = 0; k < k_; ++k)
       if (motor_[j * k_ + k] >= 0) J[motor_[j * k_ + k]] = d.dR_dMotorActivation(j, k);
-  for (int i = 0; i < m_; ++i) {
-    if (tendonRow_[i] < 0) continue;
-    for (const auto& [c, e] : tendonQ_[i]) J[e] = d.dT_dq(i, c);
-    for (const auto& [c, e] : tendonQdot_[i]) J[e] = d.dT_dqdot(i, c);
-    J[tendonA_[i]] = d.dT_dActivation[i];
-    J[tendonF_[i]] = d.dT_dNormTendonForce[i];
-    J[tendonFdot_[i]] = d.dT_dNormTendonForceRate[i];
+  for (const ResidualEntries& t : residual_) {
+    const int row = dyn.mtuResidualRow(t.muscle) + t.row;
+    for (const auto& [c, e] : t.q) J[e] = d.dT_dq(row, c);
+    for (const auto& [c, e] : t.qdot) J[e] = d.dT_dqdot(row, c);
+    for (const auto& [input, e] : t.own) J[e] = d.mtu[t.muscle].dResidual(t.row, input);
   }
 }
 

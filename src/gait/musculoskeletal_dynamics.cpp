@@ -45,7 +45,6 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(const Model& model, const geome
   if (geometry.muscles.size() != spec.muscles.size())
     throw Error("MusculoskeletalDynamics: the muscle geometry has " + std::to_string(geometry.muscles.size()) +
                 " MTUs but model " + model.name() + " has " + std::to_string(spec.muscles.size()));
-  const double bodyWeight = model.totalMass() * spec.gravity.norm();
   const std::vector<int> muscleMirror = mirrorPartners(spec.muscles, "predgait:muscle");
   for (size_t m = 0; m < spec.muscles.size(); ++m) {
     const MuscleSpec& ms = spec.muscles[m];
@@ -55,31 +54,51 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(const Model& model, const geome
     mu.name = ms.name;
     mu.coordinates = g.coordinates;
     mu.polynomial = g.fit.polynomial;
-    mu.hill = hillMtuParameters(ms);
-    // The seed study's rest length: every spanned coordinate mid-range.
-    Eigen::VectorXd mid(mu.coordinates.size());
-    for (size_t j = 0; j < mu.coordinates.size(); ++j) {
-      const Coordinate& c = model.coordinate(mu.coordinates[j]);
-      mid[j] = 0.5 * (c.lower + c.upper);
-    }
-    mu.simple = simpleMtuParameters(ms, mu.polynomial.value(mid), settings.simplePassiveStiffness);
-    if (settings.simpleMaxForceBodyWeights > 0.0)
-      mu.simple.maxIsometricForce = ms.maxForceScale * settings.simpleMaxForceBodyWeights * bodyWeight;
     mu.timeConstants.activation = ms.activationTimeConstant;
     mu.timeConstants.deactivation = ms.deactivationTimeConstant;
     mu.mirror = muscleMirror[m];
     muscles_.push_back(std::move(mu));
-    const MtuKind k = settings.model == MuscleModel::Simple ? MtuKind::Simple
-                      : (settings.rigidTendons || ms.rigidTendon) ? MtuKind::Rigid
-                                                                   : MtuKind::Compliant;
-    kind_.push_back(k);
-    tendonSlot_.push_back(k == MtuKind::Compliant ? numTendonStates_++ : -1);
   }
-  for (size_t m = 0; m < muscles_.size(); ++m)
-    if (kind_[m] != kind_[muscles_[m].mirror])
-      throw InputError(spec.muscles[m].where, "predgait:muscle name=\"" + muscles_[m].name + "\"",
-                       "its tendon is rigid on one side and compliant on the other (mirror \"" +
-                           muscles_[muscles_[m].mirror].name + "\")");
+  // The MTU model, and the layout of its states and rows.
+  mtuModel_ = makeMtuModel({model, geometry, settings_});
+  const int m = numMuscles(), kinds = mtuModel_->numStateKinds();
+  mtuStateSlot_.assign(m, std::vector<int>(kinds, -1));
+  ownStates_.assign(m, {});
+  for (int k = 0; k < kinds; ++k)
+    for (int i = 0; i < m; ++i)
+      if (mtuModel_->hasState(i, k)) mtuStateSlot_[i][k] = numMtuStates_++;
+  for (int i = 0; i < m; ++i) {
+    for (int k = 0; k < kinds; ++k)
+      if (mtuStateSlot_[i][k] >= 0) ownStates_[i].push_back(mtuStateSlot_[i][k]);
+    residuals_.push_back(mtuModel_->residuals(i));
+    residualRow_.push_back(numMtuResiduals_);
+    numMtuResiduals_ += static_cast<int>(residuals_[i].size());
+    forceInputs_.push_back(mtuModel_->forceInputs(i));
+    residualInputs_.emplace_back();
+    for (int r = 0; r < static_cast<int>(residuals_[i].size()); ++r)
+      residualInputs_[i].push_back(mtuModel_->residualInputs(i, r));
+    // Inputs: l, v, a, S states, S rates; F depends on no rate.
+    const int S = static_cast<int>(ownStates_[i].size());
+    auto check = [&](const std::vector<int>& inputs, int end, const std::string& what) {
+      for (int c : inputs)
+        if (c < 0 || c >= end)
+          throw Error("MusculoskeletalDynamics: MTU model " + mtuModel_->name() + " declares input " +
+                      std::to_string(c) + " of " + what + " of MTU " + muscles_[i].name + ", which has " +
+                      std::to_string(kMtuFirstState + 2 * S) + " inputs (rates excluded from its force)");
+    };
+    check(forceInputs_[i], kMtuFirstState + S, "the force");
+    for (const std::vector<int>& inputs : residualInputs_[i]) check(inputs, kMtuFirstState + 2 * S, "a residual");
+  }
+  // The half cycle maps each MTU's variables onto its mirror's.
+  for (int i = 0; i < m; ++i) {
+    const int p = muscles_[i].mirror;
+    bool same = residuals_[i].size() == residuals_[p].size();
+    for (int k = 0; k < kinds; ++k) same = same && (mtuStateSlot_[i][k] < 0) == (mtuStateSlot_[p][k] < 0);
+    if (!same)
+      throw InputError(spec.muscles[i].where, "predgait:muscle name=\"" + muscles_[i].name + "\"",
+                       "its " + mtuModel_->name() + " MTU has other states than its mirror \"" + muscles_[p].name +
+                           "\" (a tendon rigid on one side and compliant on the other?)");
+  }
   const std::vector<int> contactMirror = mirrorPartners(spec.contacts, "predgait:contact");
   for (size_t i = 0; i < spec.contacts.size(); ++i) {
     const ContactSpec& cs = spec.contacts[i];
@@ -117,9 +136,16 @@ MusculoskeletalDynamics::Data::Data(const MusculoskeletalDynamics& d) : tree(d.m
     spannedQ[i].resize(d.muscles()[i].coordinates.size());
     spannedQdot[i].resize(d.muscles()[i].coordinates.size());
   }
-  hill.resize(m);
-  rigid.resize(m);
-  simple.resize(m);
+  mtuInputs.resize(m);
+  mtu.resize(m);
+  for (int i = 0; i < m; ++i) {
+    const int inputs = kMtuFirstState + 2 * static_cast<int>(d.mtuStates(i).size());
+    const int rows = static_cast<int>(d.mtuResiduals(i).size());
+    mtuInputs[i].setZero(inputs);
+    mtu[i].dForce.setZero(inputs);
+    mtu[i].residual.setZero(rows);
+    mtu[i].dResidual.setZero(rows, inputs);
+  }
   muscleForce.setZero(m);
   contact.resize(d.numContacts());
   passive.resize(n);
@@ -127,18 +153,15 @@ MusculoskeletalDynamics::Data::Data(const MusculoskeletalDynamics& d) : tree(d.m
   passiveTorque.setZero(n);
   motorTorque.setZero(n);
   skeletalResidual.setZero(n);
-  tendonResidual.setZero(m);
+  mtuResidual.setZero(d.numMtuResiduals());
   dR_dq.setZero(n, n);
   dR_dqdot.setZero(n, n);
   dR_dqddot.setZero(n, n);
   dR_dActivation.setZero(n, m);
-  dR_dNormTendonForce.setZero(n, m);
+  dR_dMtuState.setZero(n, d.numMtuStates());
   dR_dMotorActivation.setZero(n, k);
-  dT_dq.setZero(m, n);
-  dT_dqdot.setZero(m, n);
-  dT_dActivation.setZero(m);
-  dT_dNormTendonForce.setZero(m);
-  dT_dNormTendonForceRate.setZero(m);
+  dT_dq.setZero(d.numMtuResiduals(), n);
+  dT_dqdot.setZero(d.numMtuResiduals(), n);
   for (auto* M : {&J, &dvdq, &Jw, &dwdq, &dFdq, &dFdv, &dMdq, &dMdv}) M->setZero(3, n);
   loads.forces.resize(d.numContacts());
   loads.couples.resize(d.numContacts());
@@ -181,24 +204,21 @@ void MusculoskeletalDynamics::evaluate(const Input& input, Data& d, bool withJac
     }
     muscle::evaluateMtuGeometry(mu.polynomial, d.spannedQ[i], d.spannedQdot[i], d.geometry[i]);
     const muscle::MtuGeometry& g = d.geometry[i];
-    if (kind_[i] == MtuKind::Compliant) {
-      muscle::HillMtuInput hi;
-      hi.length = g.length;
-      hi.lengtheningSpeed = g.lengtheningSpeed;
-      hi.activation = activation[i];
-      hi.normTendonForce = input.normTendonForce[tendonSlot_[i]];
-      hi.normTendonForceRate = input.normTendonForceRate[tendonSlot_[i]];
-      muscle::evaluateHillMtu(mu.hill, hi, d.hill[i]);
-      d.muscleForce[i] = d.hill[i].tendonForce;
-      d.tendonResidual[i] = d.hill[i].residual;
-    } else if (kind_[i] == MtuKind::Rigid) {
-      muscle::evaluateRigidTendonMtu(mu.hill, g.length, g.lengtheningSpeed, activation[i], d.rigid[i]);
-      d.muscleForce[i] = d.rigid[i].force;
-      d.tendonResidual[i] = 0.0;
-    } else {
-      muscle::evaluateSimpleMtu(mu.simple, g.length, activation[i], d.simple[i]);
-      d.muscleForce[i] = d.simple[i].force;
+    // The MTU's inputs (MtuInputIndex order): l, v, a, its own states, their rates.
+    Eigen::VectorXd& x = d.mtuInputs[i];
+    x[kMtuLength] = g.length;
+    x[kMtuLengtheningSpeed] = g.lengtheningSpeed;
+    x[kMtuActivation] = activation[i];
+    const std::vector<int>& own = ownStates_[i];
+    const int S = static_cast<int>(own.size());
+    for (int s = 0; s < S; ++s) {
+      x[kMtuFirstState + s] = input.mtuStates[own[s]];
+      x[kMtuFirstState + S + s] = input.mtuStateRates[own[s]];
     }
+    MtuEvaluation& e = d.mtu[i];
+    mtuModel_->evaluate(i, x.data(), e);
+    d.muscleForce[i] = e.force;
+    d.mtuResidual.segment(residualRow_[i], e.residual.size()) = e.residual;
     for (size_t j = 0; j < mu.coordinates.size(); ++j)
       d.muscleTorque[mu.coordinates[j]] += g.momentArms[j] * d.muscleForce[i];
   }
@@ -240,54 +260,59 @@ void MusculoskeletalDynamics::evaluate(const Input& input, Data& d, bool withJac
     d.dR_dqdot.noalias() -= d.J.transpose() * d.dFdv;
     d.dR_dqdot.noalias() -= d.Jw.transpose() * d.dMdv;
   }
-  // Muscles: tau_j = r_j(q) F, F from F~_T (Hill) or from (l(q), a) (simple).
+  // Muscles: tau_j = r_j(q) F, F = F(l(q), v(q, qdot), a, own states).
   d.dR_dActivation.setZero();
-  d.dR_dNormTendonForce.setZero();
+  d.dR_dMtuState.setZero();
   d.dT_dq.setZero();
   d.dT_dqdot.setZero();
   for (int i = 0; i < m; ++i) {
     const Muscle& mu = muscles_[i];
     const muscle::MtuGeometry& g = d.geometry[i];
+    const MtuEvaluation& e = d.mtu[i];
     const int k = static_cast<int>(mu.coordinates.size());
     for (int a = 0; a < k; ++a) {
       const int ja = mu.coordinates[a];
       for (int b = 0; b < k; ++b) d.dR_dq(ja, mu.coordinates[b]) -= g.dMomentArms_dq(a, b) * d.muscleForce[i];
     }
-    if (kind_[i] == MtuKind::Compliant) {
-      const muscle::HillMtuOutput& h = d.hill[i];
-      const double dF = h.dTendonForce_dNormTendonForce;
-      for (int a = 0; a < k; ++a) d.dR_dNormTendonForce(mu.coordinates[a], i) = -g.momentArms[a] * dF;
-      const double dTdl = h.dResidual[muscle::kHillLength], dTdv = h.dResidual[muscle::kHillLengtheningSpeed];
-      for (int b = 0; b < k; ++b) {
-        // l = l(q): dl/dq = -r; v = -r . qdot: dv/dq = dSpeed_dq, dv/dqdot = -r.
-        d.dT_dq(i, mu.coordinates[b]) = -dTdl * g.momentArms[b] + dTdv * g.dSpeed_dq[b];
-        d.dT_dqdot(i, mu.coordinates[b]) = -dTdv * g.momentArms[b];
-      }
-      d.dT_dActivation[i] = h.dResidual[muscle::kHillActivation];
-      d.dT_dNormTendonForce[i] = h.dResidual[muscle::kHillNormTendonForce];
-      d.dT_dNormTendonForceRate[i] = h.dResidual[muscle::kHillNormTendonForceRate];
-    } else if (kind_[i] == MtuKind::Rigid) {
-      // F(l(q), v(q, qdot), a): dF/dq_b = -dF/dl r_b + dF/dv dSpeed_dq_b,
-      // dF/dqdot_b = -dF/dv r_b.
-      const muscle::RigidTendonMtuOutput& rt = d.rigid[i];
-      for (int a = 0; a < k; ++a) {
-        const int ja = mu.coordinates[a];
-        d.dR_dActivation(ja, i) = -g.momentArms[a] * rt.dForce_dActivation;
-        for (int b = 0; b < k; ++b) {
-          const int jb = mu.coordinates[b];
-          d.dR_dq(ja, jb) -= g.momentArms[a] * (-rt.dForce_dLength * g.momentArms[b] +
-                                                rt.dForce_dLengtheningSpeed * g.dSpeed_dq[b]);
-          d.dR_dqdot(ja, jb) += g.momentArms[a] * rt.dForce_dLengtheningSpeed * g.momentArms[b];
+    bool onLength = false, onSpeed = false;
+    for (int c : forceInputs_[i]) {
+      if (c == kMtuLength) onLength = true;
+      else if (c == kMtuLengtheningSpeed) onSpeed = true;
+      else {
+        // dR/dx = -r dF/dx for the MTU's own variables x (a, its states).
+        const double dF = e.dForce[c];
+        for (int a = 0; a < k; ++a) {
+          const double v = -g.momentArms[a] * dF;
+          if (c == kMtuActivation) d.dR_dActivation(mu.coordinates[a], i) = v;
+          else d.dR_dMtuState(mu.coordinates[a], ownStates_[i][c - kMtuFirstState]) = v;
         }
       }
-    } else {
-      const muscle::SimpleMtuOutput& sm = d.simple[i];
-      for (int a = 0; a < k; ++a) {
-        const int ja = mu.coordinates[a];
-        d.dR_dActivation(ja, i) = -g.momentArms[a] * sm.dForce_dActivation;
-        // dF/dq_b = dF/dl * dl/dq_b = -dF/dl r_b.
-        for (int b = 0; b < k; ++b)
-          d.dR_dq(ja, mu.coordinates[b]) += g.momentArms[a] * sm.dForce_dLength * g.momentArms[b];
+    }
+    // Through the geometry: l = l(q), dl/dq = -r; v = -r . qdot, dv/dq =
+    // dSpeed_dq, dv/dqdot = -r. (The length-only form keeps the products in
+    // the order they had before the MTU models were one interface, so that
+    // the NLP's values are bit for bit those of before.)
+    const double dFdl = e.dForce[kMtuLength], dFdv = e.dForce[kMtuLengtheningSpeed];
+    for (int a = 0; a < k && (onLength || onSpeed); ++a) {
+      const int ja = mu.coordinates[a];
+      for (int b = 0; b < k; ++b) {
+        const int jb = mu.coordinates[b];
+        if (onSpeed) {
+          d.dR_dq(ja, jb) -= g.momentArms[a] * (-dFdl * g.momentArms[b] + dFdv * g.dSpeed_dq[b]);
+          d.dR_dqdot(ja, jb) += g.momentArms[a] * dFdv * g.momentArms[b];
+        } else {
+          d.dR_dq(ja, jb) += g.momentArms[a] * dFdl * g.momentArms[b];
+        }
+      }
+    }
+    // The residual rows through the geometry; their partials in the MTU's
+    // own variables stay in e.dResidual.
+    for (int r = 0; r < e.residual.size(); ++r) {
+      const int row = residualRow_[i] + r;
+      const double dTdl = e.dResidual(r, kMtuLength), dTdv = e.dResidual(r, kMtuLengtheningSpeed);
+      for (int b = 0; b < k; ++b) {
+        d.dT_dq(row, mu.coordinates[b]) = -dTdl * g.momentArms[b] + dTdv * g.dSpeed_dq[b];
+        d.dT_dqdot(row, mu.coordinates[b]) = -dTdv * g.momentArms[b];
       }
     }
   }

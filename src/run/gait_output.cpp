@@ -179,7 +179,7 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
     j["model_edits"] = nlohmann::json::array();
     for (const AppliedEditSpec& e : problem.model().spec().appliedEdits) j["model_edits"].push_back(e.description);
   }
-  j["muscle_model"] = problem.dynamics().hasTendonStates() ? "hill" : "simple";
+  j["muscle_model"] = problem.dynamics().mtuModel().name();
   j["status"] = s.solve.status;
   j["converged"] = s.solve.converged;
   j["interrupted"] = s.solve.interrupted;
@@ -266,11 +266,16 @@ void writeGaitSolution(const GaitSolution& s, const GaitProblem& problem, const 
   writeTable(folder, "coordinates.mot", inDegrees(s.coordinates, model));
   writeTable(folder, "speeds.sto", inDegrees(s.speeds, model));
   writeTable(folder, "accelerations.sto", inDegrees(s.accelerations, model));
-  writeTable(folder, "muscles.sto",
-             joined("muscles", {{"_activation", &s.activations},
-                                {"_excitation", &s.excitations},
-                                {"_normalized_tendon_force", &s.normTendonForces},
-                                {"_force", &s.muscleForces}}));
+  {
+    // Activations, excitations, the MTU model's own outputs, forces.
+    std::vector<std::pair<std::string, const TimeSeriesTable*>> muscles = {{"_activation", &s.activations},
+                                                                           {"_excitation", &s.excitations}};
+    const std::vector<MtuOutput> outputs = problem.dynamics().mtuModel().outputs();
+    for (size_t o = 0; o < outputs.size() && o < s.mtuOutputs.size(); ++o)
+      muscles.push_back({outputs[o].suffix, &s.mtuOutputs[o]});
+    muscles.push_back({"_force", &s.muscleForces});
+    writeTable(folder, "muscles.sto", joined("muscles", muscles));
+  }
   if (s.motorActivations.values.cols() > 0)
     writeTable(folder, "motors.sto",
                joined("motors", {{"_activation", &s.motorActivations}, {"_torque", &s.motorTorques}}));
@@ -303,9 +308,10 @@ ocp::Trajectory readHalfCycle(const std::string& path) {
   if (t.numRows() < 2) throw InputError({path, 0}, "half cycle", "needs at least two rows");
   ocp::Trajectory out;
   out.time = t.time.array() - t.time[0];
-  // Columns ending in a control suffix are controls; the rest states.
+  // Columns ending in a control suffix are controls (a rate: every MTU
+  // state's, the activation's included, is its name + "_rate"); the rest states.
   auto isControl = [](const std::string& c) {
-    for (const char* suffix : {"_acceleration", "_activation_rate", "_tendon_force_rate", "_excitation"})
+    for (const char* suffix : {"_acceleration", "_rate", "_excitation"})
       if (text::endsWith(c, suffix)) return true;
     return false;
   };

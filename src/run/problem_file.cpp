@@ -324,10 +324,8 @@ GaitRun readProblemText(const std::string& text, const std::string& source, cons
     r.fail("mesh.scheme", e.what());
   }
 
-  const std::string muscleModel = r.text(j, "muscle_model", "muscle_model", "hill");
-  if (muscleModel == "hill") s.problem.muscles.model = MuscleModel::Hill;
-  else if (muscleModel == "simple") s.problem.muscles.model = MuscleModel::Simple;
-  else r.fail("muscle_model", "must be \"hill\" or \"simple\"");
+  s.problem.muscles.model = r.text(j, "muscle_model", "muscle_model", s.problem.muscles.model);
+  if (!isMtuModel(s.problem.muscles.model)) r.fail("muscle_model", "must be " + mtuModelChoices("\""));
   const json& simple = r.object(j, "simple_muscle");
   r.allowOnly(simple, "simple_muscle", {"max_force_body_weights", "passive_stiffness"});
   s.problem.muscles.simpleMaxForceBodyWeights = r.number(simple, "max_force_body_weights",

@@ -71,8 +71,7 @@ std::string usage(const ExampleCommand& c) {
      << "  --speed V               target average speed, m/s (default " << c.study.problem.targetSpeed << ")\n"
      << "  --intervals N           mesh intervals of the half cycle (default " << c.study.meshIntervals << ")\n"
      << "  --scheme S              radau3 or trapezoidal (default " << ocp::toString(c.study.scheme) << ")\n"
-     << "  --muscle-model M        hill or simple (default "
-     << (c.study.problem.muscles.model == MuscleModel::Hill ? "hill" : "simple") << ")\n"
+     << "  --muscle-model M        " << gait::mtuModelChoices() << " (default " << c.study.problem.muscles.model << ")\n"
      << "  --guess FILE            warm start from a half_cycle.sto (default: cold start)\n"
      << "  --continuation N[,N..]  mesh continuation: solve these coarser meshes first, each the next\n"
      << "                          one's guess (e.g. 10 before 50 intervals; default: none)\n"
@@ -165,9 +164,8 @@ int runExampleCommand(ExampleCommand c, int argc, char** argv) {
         c.study.scheme = ocp::schemeFromString(value());
       } else if (a == "--muscle-model") {
         const std::string m = value();
-        if (m == "hill") c.study.problem.muscles.model = MuscleModel::Hill;
-        else if (m == "simple") c.study.problem.muscles.model = MuscleModel::Simple;
-        else throw Error("--muscle-model: '" + m + "' is neither hill nor simple");
+        if (!gait::isMtuModel(m)) throw Error("--muscle-model: '" + m + "' is not " + gait::mtuModelChoices());
+        c.study.problem.muscles.model = m;
       } else if (a == "--guess") {
         c.study.initialGuess = value();
       } else if (a == "--continuation") {

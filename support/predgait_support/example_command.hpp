@@ -24,8 +24,8 @@ struct ExampleCommand {
 };
 
 /// Options: --out DIR, --speed V, --intervals N, --scheme radau3|trapezoidal,
-/// --muscle-model hill|simple, --guess FILE, --threads N, --max-iter N,
-/// --tol X, --ipopt NAME=VALUE (repeatable), --variant NAME (with a
+/// --muscle-model NAME (gait::mtuModelNames()), --guess FILE, --threads N,
+/// --max-iter N, --tol X, --ipopt NAME=VALUE (repeatable), --variant NAME (with a
 /// variantFolder), --quiet, --help.
 int runExampleCommand(ExampleCommand command, int argc, char** argv);
 

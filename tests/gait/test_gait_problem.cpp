@@ -68,7 +68,7 @@ Biped& coupledBiped() {
   return b;
 }
 
-void checkGaitDerivatives(gait::MuscleModel muscleModel, bool rigidTendons = false, Biped& b = biped()) {
+void checkGaitDerivatives(const std::string& muscleModel, bool rigidTendons = false, Biped& b = biped()) {
   gait::GaitProblemSettings settings;
   settings.targetSpeed = 1.2;
   settings.muscles.model = muscleModel;
@@ -94,15 +94,15 @@ void checkGaitDerivatives(gait::MuscleModel muscleModel, bool rigidTendons = fal
 
 }  // namespace
 
-TEST(GaitProblem, HillGaitNlpDerivativesAreExact) { checkGaitDerivatives(gait::MuscleModel::Hill); }
+TEST(GaitProblem, HillGaitNlpDerivativesAreExact) { checkGaitDerivatives("hill"); }
 
 TEST(GaitProblem, CoupledKneeGaitNlpDerivativesAreExact) {
-  checkGaitDerivatives(gait::MuscleModel::Hill, false, coupledBiped());
+  checkGaitDerivatives("hill", false, coupledBiped());
 }
 
-TEST(GaitProblem, RigidTendonGaitNlpDerivativesAreExact) { checkGaitDerivatives(gait::MuscleModel::Hill, true); }
+TEST(GaitProblem, RigidTendonGaitNlpDerivativesAreExact) { checkGaitDerivatives("hill", true); }
 
-TEST(GaitProblem, SimpleModelGaitNlpDerivativesAreExact) { checkGaitDerivatives(gait::MuscleModel::Simple); }
+TEST(GaitProblem, SimpleModelGaitNlpDerivativesAreExact) { checkGaitDerivatives("simple"); }
 
 TEST(GaitProblem, ColdStartSatisfiesTheBoundaryConstraints) {
   Biped& b = biped();
@@ -140,22 +140,23 @@ TEST(GaitProblem, BadSettingsAreClearErrorsBeforeSolving) {
   gait::GaitProblemSettings s;
   s.targetSpeed = 0.0;
   expectError(s, "target speed");
-  s = {};
+  // (Not s = {}: GCC 12 then warns, falsely, of an uninitialised string.)
+  s = gait::GaitProblemSettings();
   s.targetSpeed = -1.0;
   expectError(s, "target speed");
-  s = {};
+  s = gait::GaitProblemSettings();
   s.coordinateBounds["no_such_joint"] = predgait::ocp::Bounds(0, 1);
   expectError(s, "no_such_joint");
-  s = {};
+  s = gait::GaitProblemSettings();
   s.coordinateBounds["knee_angle_r"] = predgait::ocp::Bounds(1, 0);
   expectError(s, "lower bound");
-  s = {};
+  s = gait::GaitProblemSettings();
   s.speedBounds["no_such_joint"] = predgait::ocp::Bounds(-1, 1);
   expectError(s, "speed bounds given for unknown coordinate \"no_such_joint\"");
-  s = {};
+  s = gait::GaitProblemSettings();
   s.accelerationBounds["knee_angle_r"] = predgait::ocp::Bounds(10, -10);
   expectError(s, "acceleration lower bound 10");
-  s = {};
+  s = gait::GaitProblemSettings();
   s.forwardCoordinate = "hip_flexion_r";
   expectError(s, "not a translation");
 }
@@ -198,7 +199,7 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
   EXPECT_EQ(s.meshIntervals, 20);
   EXPECT_EQ(s.scheme, predgait::ocp::SchemeKind::Trapezoidal);
   EXPECT_EQ(s.meshContinuation, (std::vector<int>{5, 10}));
-  EXPECT_EQ(s.problem.muscles.model, gait::MuscleModel::Simple);
+  EXPECT_EQ(s.problem.muscles.model, "simple");
   EXPECT_EQ(s.problem.muscles.simpleMaxForceBodyWeights, 2.0);
   ASSERT_EQ(s.problem.objective.size(), 2u);
   const auto* activation = dynamic_cast<const gait::MuscleActivationGoal*>(s.problem.objective[0].get());

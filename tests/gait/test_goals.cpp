@@ -21,6 +21,7 @@
 #include "predgait/gait/goals/effort_goals.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
 #include "predgait/gait/goals/metabolic_energy_goal.hpp"
+#include "predgait/gait/mtu_models/hill_mtu_model.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
@@ -127,7 +128,7 @@ TEST(Goals, TheDefaultObjectiveAndTheConstraintsAreTheRecordedOnes) {
   hill.targetSpeed = 2.62;
   compareWithRecorded(recorded.at("tinamou_hill"), tinamou(), hill);
   gait::GaitProblemSettings simple = hill;
-  simple.muscles.model = gait::MuscleModel::Simple;
+  simple.muscles.model = "simple";
   compareWithRecorded(recorded.at("tinamou_simple"), tinamou(), simple);
   // The biped with the old weights activation_exponent 2, acceleration 2e-3,
   // two midline points and a foot separation, stated as goals.
@@ -165,7 +166,7 @@ std::shared_ptr<const gait::Goal> twoCoordinateAcceleration() {
 }
 
 // Every goal and constraint at once, with every divisor.
-gait::GaitProblemSettings everyGoal(gait::MuscleModel muscles) {
+gait::GaitProblemSettings everyGoal(const std::string& muscles) {
   gait::GaitProblemSettings s;
   s.targetSpeed = 1.2;
   s.muscles.model = muscles;
@@ -186,7 +187,7 @@ gait::GaitProblemSettings everyGoal(gait::MuscleModel muscles) {
                                                           {{"tibia_l", Eigen::Vector3d(0.0, -0.1, 0.03)}, 0.5}}),
                  phase};
   // Metabolic energy needs a fibre state (Hill MTUs).
-  if (muscles == gait::MuscleModel::Hill) {
+  if (muscles == "hill") {
     auto metabolic = std::make_shared<gait::MetabolicEnergyGoal>(0.3, 2.0, gait::DivideBy::Distance);
     metabolic->muscles["soleus_r"] = {0.8, 0.6e6};
     s.objective.push_back(metabolic);
@@ -217,9 +218,9 @@ Eigen::VectorXd perturbed(predgait::ocp::Transcription& nlp, unsigned seed) {
   return z;
 }
 
-void checkEveryGoal(gait::MuscleModel muscles) {
+void checkEveryGoal(const std::string& muscles) {
   const gait::GaitProblem problem(biped().model, biped().geometry, everyGoal(muscles));
-  ASSERT_EQ(problem.numGoals(), muscles == gait::MuscleModel::Hill ? 12 : 11);
+  ASSERT_EQ(problem.numGoals(), muscles == "hill" ? 12 : 11);
   ASSERT_EQ(problem.numConstraintGroups(), 4);
   predgait::ocp::Transcription nlp(problem, threeIntervals());
   nlp.setInitialGuess(problem.coldStart());
@@ -233,10 +234,10 @@ void checkEveryGoal(gait::MuscleModel muscles) {
 
 }  // namespace
 
-TEST(Goals, EveryGoalAndConstraintHasExactDerivativesHill) { checkEveryGoal(gait::MuscleModel::Hill); }
-TEST(Goals, EveryGoalAndConstraintHasExactDerivativesSimple) { checkEveryGoal(gait::MuscleModel::Simple); }
+TEST(Goals, EveryGoalAndConstraintHasExactDerivativesHill) { checkEveryGoal("hill"); }
+TEST(Goals, EveryGoalAndConstraintHasExactDerivativesSimple) { checkEveryGoal("simple"); }
 TEST(Goals, EveryGoalAndConstraintHasExactDerivativesRigidTendons) {
-  gait::GaitProblemSettings s = everyGoal(gait::MuscleModel::Hill);
+  gait::GaitProblemSettings s = everyGoal("hill");
   s.muscles.rigidTendons = true;
   const gait::GaitProblem problem(biped().model, biped().geometry, s);
   predgait::ocp::Transcription nlp(problem, threeIntervals());
@@ -289,9 +290,11 @@ TEST(Goals, MetabolicEnergyEqualsTheElementSummedByHand) {
     // e = a + tau(adot) adot, the time constants blended by tanh(100 adot).
     const double ta = mu.timeConstants.activation, td = mu.timeConstants.deactivation;
     const double e = a + (td + (ta - td) * 0.5 * (1.0 + std::tanh(100.0 * adot))) * adot;
-    predgait::muscle::HillMtuInput hi{g.length, g.lengtheningSpeed, a, x[problem.tendonState(i)], 0.0};
+    predgait::muscle::HillMtuInput hi{g.length, g.lengtheningSpeed, a,
+                                      x[problem.mtuState(i, gait::HillMtuModel::kTendonForce)], 0.0};
     predgait::muscle::MetabolicRateHill r;
-    predgait::muscle::metabolicRateHill(mu.hill, predgait::muscle::MetabolicParameters(), hi, e, r);
+    const auto& hill = dynamic_cast<const gait::HillMtuModel&>(problem.dynamics().mtuModel());
+    predgait::muscle::metabolicRateHill(hill.parameters(i), predgait::muscle::MetabolicParameters(), hi, e, r);
     sum += r.total * r.total;
   }
   EXPECT_NEAR(L, sum / (problem.dynamics().numMuscles() * b.model.totalMass()), 1e-12 * std::abs(L));
@@ -302,12 +305,12 @@ TEST(Goals, MetabolicEnergyRefusesTheSimpleModelAndUnknownMuscles) {
   const Loaded& b = biped();
   gait::GaitProblemSettings s;
   s.targetSpeed = 1.2;
-  s.muscles.model = gait::MuscleModel::Simple;
+  s.muscles.model = "simple";
   s.objective = {std::make_shared<gait::MetabolicEnergyGoal>()};
   EXPECT_THROW(gait::GaitProblem(b.model, b.geometry, s), predgait::Error);
   auto goal = std::make_shared<gait::MetabolicEnergyGoal>();
   goal->muscles["soleus_x"] = {0.5, 0.3e6};
-  s.muscles.model = gait::MuscleModel::Hill;
+  s.muscles.model = "hill";
   s.objective = {goal};
   try {
     gait::GaitProblem problem(b.model, b.geometry, s);
@@ -486,7 +489,7 @@ TEST(Goals, ProblemFileGoalNamingWhatTheModelLacksFailsBeforeSolving) {
 }
 
 TEST(Goals, ThePrintedCompositionReadsBackAsTheSame) {
-  gait::GaitProblemSettings s = everyGoal(gait::MuscleModel::Hill);
+  gait::GaitProblemSettings s = everyGoal("hill");
   const std::string printed = gait::compositionJson(s.objective, s.pathConstraints);
   EXPECT_NE(printed.find("\"goal\": \"coordinate_phase\""), std::string::npos) << printed;
   // The printed composition is a problem file's objective and constraints.
@@ -542,7 +545,7 @@ TEST(Goals, MetabolicCostOfTransportIsTheStrideIntegralOfTheGoalsRate) {
 
   gait::GaitProblemSettings simple;
   simple.targetSpeed = 1.2;
-  simple.muscles.model = gait::MuscleModel::Simple;
+  simple.muscles.model = "simple";
   const gait::GaitProblem simpleProblem(b.model, b.geometry, simple);
   predgait::ocp::Transcription ts(simpleProblem, threeIntervals());
   ts.setInitialGuess(simpleProblem.coldStart());

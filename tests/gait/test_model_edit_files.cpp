@@ -14,6 +14,7 @@
 #include "predgait/run/gait_run.hpp"
 #include "predgait/run/problem_file.hpp"
 #include "predgait/run/model_variant.hpp"
+#include "predgait/gait/mtu_models/simple_mtu_model.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "study_file_errors.hpp"
 
@@ -160,11 +161,13 @@ TEST(ModelEditFiles, ProblemFileWithVariantBuildsTheEditedProblem) {
   EXPECT_EQ(p.dynamics().numContacts(), 8);
   // The simple model's F_max, 2.15 body weights of the edited model, times each MTU's scale.
   const double bw = setup.model().totalMass() * s.gravity.norm();
-  for (const auto& mu : p.dynamics().muscles()) {
+  const auto& simple = dynamic_cast<const predgait::gait::SimpleMtuModel&>(p.dynamics().mtuModel());
+  for (int i = 0; i < p.dynamics().numMuscles(); ++i) {
+    const auto& mu = p.dynamics().muscles()[i];
     const double scale = mu.name.rfind("soleus", 0) == 0 ? 1.5 : mu.name.rfind("glut_med", 0) == 0 ? 2.0 : 1.0;
-    EXPECT_NEAR(mu.simple.maxIsometricForce, scale * 2.15 * bw, 1e-9) << mu.name;
+    EXPECT_NEAR(simple.parameters(i).maxIsometricForce, scale * 2.15 * bw, 1e-9) << mu.name;
     if (mu.name.rfind("soleus", 0) == 0) {
-      EXPECT_EQ(mu.simple.passiveStiffness, 1.0);
+      EXPECT_EQ(simple.parameters(i).passiveStiffness, 1.0);
     }
   }
   const CoordinateSpec& hip = *s.findCoordinate("hip_flexion_l");

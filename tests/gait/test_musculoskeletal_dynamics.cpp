@@ -38,19 +38,20 @@ CoupledFixture& coupledFixture() {
   return f;
 }
 
-// All node variables stacked: [q, qdot, qddot, a, F, Fdot, am].
+// All node variables stacked: [q, qdot, qddot, a, x, xdot, am], x the MTU
+// model's own states (Hill: F~_T) by slot and xdot their rates.
 struct NodeVector {
-  int n, m, k;
+  int n, m, s, k;
   VectorXd x;
   gait::MusculoskeletalDynamics::Input input() const {
     const double* p = x.data();
-    return {p, p + n, p + 2 * n, p + 3 * n, p + 3 * n + m, p + 3 * n + 2 * m, p + 3 * n + 3 * m};
+    return {p, p + n, p + 2 * n, p + 3 * n, p + 3 * n + m, p + 3 * n + m + s, p + 3 * n + m + 2 * s};
   }
 };
 
-NodeVector randomNode(const predgait::Model& model, int m, int k, std::mt19937& rng) {
+NodeVector randomNode(const predgait::Model& model, int m, int s, int k, std::mt19937& rng) {
   const int n = model.numCoordinates();
-  NodeVector v{n, m, k, VectorXd(3 * n + 3 * m + k)};
+  NodeVector v{n, m, s, k, VectorXd(3 * n + m + 2 * s + k)};
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   VectorXd q = model.defaultCoordinates();
   for (int j = 0; j < n; ++j) q[j] += 0.15 * u(rng);
@@ -60,28 +61,29 @@ NodeVector randomNode(const predgait::Model& model, int m, int k, std::mt19937& 
   for (int j = 0; j < n; ++j) v.x[n + j] = 0.5 * u(rng);
   v.x[n] = 1.2 + 0.3 * u(rng);  // walking forward: sliding and sticking spheres
   for (int j = 0; j < n; ++j) v.x[2 * n + j] = 10.0 * u(rng);
-  for (int i = 0; i < m; ++i) {
-    v.x[3 * n + i] = 0.5 + 0.45 * u(rng);
+  for (int i = 0; i < m; ++i) v.x[3 * n + i] = 0.5 + 0.45 * u(rng);
+  for (int i = 0; i < s; ++i) {
     v.x[3 * n + m + i] = 0.6 + 0.5 * u(rng);
-    v.x[3 * n + 2 * m + i] = 5.0 * u(rng);
+    v.x[3 * n + m + s + i] = 5.0 * u(rng);
   }
-  for (int i = 0; i < k; ++i) v.x[3 * n + 3 * m + i] = 0.8 * u(rng);
+  for (int i = 0; i < k; ++i) v.x[3 * n + m + 2 * s + i] = 0.8 * u(rng);
   return v;
 }
 
 template <class F>
-void checkAllBlocks(F& f, gait::MuscleModel muscleModel, bool rigidTendons = false) {
+void checkAllBlocks(F& f, const std::string& muscleModel, bool rigidTendons = false) {
   gait::MuscleModelSettings settings;
   settings.model = muscleModel;
   settings.rigidTendons = rigidTendons;
   const gait::MusculoskeletalDynamics dyn(f.model, f.geometry, settings);
   const int n = dyn.numCoordinates(), m = dyn.numMuscles(), k = dyn.numMotors();
+  const int s = dyn.numMtuStates(), rows = dyn.numMtuResiduals();
   gait::MusculoskeletalDynamics::Data data(dyn), scratch(dyn);
-  std::mt19937 rng(muscleModel == gait::MuscleModel::Hill ? 31 : 37);
+  std::mt19937 rng(muscleModel == "hill" ? 31 : 37);
   int inContact = 0;
   const double weight = f.model.totalMass() * f.model.spec().gravity.norm();
   for (int trial = 0; trial < 20; ++trial) {
-    const NodeVector node = randomNode(f.model, m, k, rng);
+    const NodeVector node = randomNode(f.model, m, s, k, rng);
     dyn.evaluate(node.input(), data, true);
     for (const auto& c : data.contact) inContact += c.indentation > 0;
     // The full residual vector [R; T] as a function of all node variables.
@@ -89,24 +91,32 @@ void checkAllBlocks(F& f, gait::MuscleModel muscleModel, bool rigidTendons = fal
       NodeVector v = node;
       v.x = x;
       dyn.evaluate(v.input(), scratch, false);
-      VectorXd out(n + m);
-      out << scratch.skeletalResidual / weight, scratch.tendonResidual;
+      VectorXd out(n + rows);
+      out << scratch.skeletalResidual / weight, scratch.mtuResidual;
       return out;
     };
-    MatrixXd A = MatrixXd::Zero(n + m, node.x.size());
+    MatrixXd A = MatrixXd::Zero(n + rows, node.x.size());
     A.block(0, 0, n, n) = data.dR_dq;
     A.block(0, n, n, n) = data.dR_dqdot;
     A.block(0, 2 * n, n, n) = data.dR_dqddot;
-    A.block(0, 3 * n + m, n, m) = data.dR_dNormTendonForce;
     A.block(0, 3 * n, n, m) = data.dR_dActivation;
-    A.block(0, 3 * n + 3 * m, n, k) = data.dR_dMotorActivation;
+    A.block(0, 3 * n + m, n, s) = data.dR_dMtuState;
+    A.block(0, 3 * n + m + 2 * s, n, k) = data.dR_dMotorActivation;
     A.topRows(n) /= weight;
-    if (dyn.hasTendonStates()) {
-      A.block(n, 0, m, n) = data.dT_dq;
-      A.block(n, n, m, n) = data.dT_dqdot;
-      A.block(n, 3 * n, m, m) = data.dT_dActivation.asDiagonal();
-      A.block(n, 3 * n + m, m, m) = data.dT_dNormTendonForce.asDiagonal();
-      A.block(n, 3 * n + 2 * m, m, m) = data.dT_dNormTendonForceRate.asDiagonal();
+    A.block(n, 0, rows, n) = data.dT_dq;
+    A.block(n, n, rows, n) = data.dT_dqdot;
+    // The rows' partials in each MTU's own variables: a, its states, their rates.
+    for (int i = 0; i < m; ++i) {
+      const std::vector<int>& own = dyn.mtuStates(i);
+      const int S = static_cast<int>(own.size());
+      for (int r = 0; r < static_cast<int>(dyn.mtuResiduals(i).size()); ++r)
+        for (int c : dyn.residualInputs(i, r)) {
+          if (c < gait::kMtuActivation) continue;  // l and v: through dT_dq, dT_dqdot
+          const int col = c == gait::kMtuActivation      ? 3 * n + i
+                          : c < gait::kMtuFirstState + S ? 3 * n + m + own[c - gait::kMtuFirstState]
+                                                         : 3 * n + m + s + own[c - gait::kMtuFirstState - S];
+          A(n + dyn.mtuResidualRow(i) + r, col) = data.mtu[i].dResidual(r, c);
+        }
     }
     // Skeletal rows in body weights, as the NLP scales them: stiff contact
     // and strong muscles make residuals of 1e4 N, whose rounding (eps |R| / h)
@@ -134,19 +144,19 @@ void checkAllBlocks(F& f, gait::MuscleModel muscleModel, bool rigidTendons = fal
 }  // namespace
 
 TEST(MusculoskeletalDynamics, HillModelJacobianMatchesCentralDifferences) {
-  checkAllBlocks(fixture(), gait::MuscleModel::Hill);
+  checkAllBlocks(fixture(), "hill");
 }
 
 TEST(MusculoskeletalDynamics, RigidTendonHillModelJacobianMatchesCentralDifferences) {
-  checkAllBlocks(fixture(), gait::MuscleModel::Hill, true);
+  checkAllBlocks(fixture(), "hill", true);
 }
 
 TEST(MusculoskeletalDynamics, SimpleModelJacobianMatchesCentralDifferences) {
-  checkAllBlocks(fixture(), gait::MuscleModel::Simple);
+  checkAllBlocks(fixture(), "simple");
 }
 
 TEST(MusculoskeletalDynamics, CoupledKneeAxesJacobianMatchesCentralDifferences) {
-  checkAllBlocks(coupledFixture(), gait::MuscleModel::Hill);
+  checkAllBlocks(coupledFixture(), "hill");
 }
 
 TEST(MusculoskeletalDynamics, StandingStillNeedsSupportFromTheFeet) {
@@ -155,8 +165,8 @@ TEST(MusculoskeletalDynamics, StandingStillNeedsSupportFromTheFeet) {
   // below the weight (it would be +weight without contact).
   Fixture& f = fixture();
   const gait::MusculoskeletalDynamics dyn(f.model, f.geometry);
-  const int n = dyn.numCoordinates(), m = dyn.numMuscles(), k = dyn.numMotors();
-  NodeVector node{n, m, k, VectorXd::Zero(3 * n + 3 * m + k)};
+  const int n = dyn.numCoordinates(), m = dyn.numMuscles(), s = dyn.numMtuStates(), k = dyn.numMotors();
+  NodeVector node{n, m, s, k, VectorXd::Zero(3 * n + m + 2 * s + k)};
   node.x.head(n) = f.model.defaultCoordinates();
   const int ty = f.model.findCoordinate("pelvis_ty");
   gait::MusculoskeletalDynamics::Data data(dyn);

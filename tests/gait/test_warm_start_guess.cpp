@@ -27,7 +27,7 @@ run::GaitRun tinyStudy() {
   run::GaitRun s;
   s.modelFile = "planar_walker/planar_walker.urdf";
   s.problem.targetSpeed = 1.2;
-  s.problem.muscles.model = gait::MuscleModel::Simple;
+  s.problem.muscles.model = "simple";
   s.meshIntervals = 2;
   s.threads = 1;
   s.progressInterval = 0;

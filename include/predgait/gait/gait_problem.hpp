@@ -3,14 +3,17 @@
 // locomotion at a target average speed, as an ocp::Problem (the formulation
 // of DESIGN.md and docs/gait-problem.md):
 //
-//  states    q, qdot, a (muscle activations), F~_T (normalised tendon forces,
-//            Hill model only), a_m (torque-motor activations)
-//  controls  qddot, da/dt, dF~_T/dt (slack controls), e_m (motor excitations)
-//  dynamics  dq/dt = qdot, dqdot/dt = qddot, da/dt, dF~_T/dt as given,
-//            da_m/dt = (e_m - a_m) / tau_m
-//  path      R(q, qdot, qddot, a, F~_T, a_m) = 0 (skeletal residuals, all
-//            coordinates: the floating base is unactuated), T = 0 (tendon
-//            equilibrium), activation bounds on da/dt (excitation in [0, 1])
+//  states    q, qdot, a (muscle activations), the MTU model's own states
+//            (Hill: F~_T, normalised tendon forces), a_m (torque-motor
+//            activations)
+//  controls  qddot, da/dt, the rates of the MTU states (slack controls:
+//            Hill's dF~_T/dt), e_m (motor excitations)
+//  dynamics  dq/dt = qdot, dqdot/dt = qddot, da/dt and the MTU states'
+//            rates as given, da_m/dt = (e_m - a_m) / tau_m
+//  path      R(q, qdot, qddot, a, MTU states, a_m) = 0 (skeletal residuals,
+//            all coordinates: the floating base is unactuated), T = 0 (the
+//            MTU model's rows: Hill's tendon equilibrium), activation bounds
+//            on da/dt (excitation in [0, 1])
 //  boundary  x(T) = mirror(x(0)) except the forward translation;
 //            q_fwd(T) - q_fwd(0) = v T
 //  objective sum_k w_k (integral L_k dt) / D_k over the goals k, D_k the
@@ -61,8 +64,8 @@ struct GaitProblemSettings {
   double maxRotationalAcceleration = 0.0;     ///< rad/s^2
   double maxTranslationalAcceleration = 0.0;  ///< m/s^2
   double minActivation = 0.01;
-  double maxNormTendonForce = 5.0;
-  double maxNormTendonForceRate = 50.0;    ///< |dF~_T/dt| bound, 1/s
+  double maxNormTendonForce = 5.0;         ///< Hill model: F~_T's upper bound
+  double maxNormTendonForceRate = 50.0;    ///< Hill model: |dF~_T/dt| bound, 1/s
   /// Half-cycle duration bounds, s; <= 0: derived from the cold-start guess
   /// (one third to three times it).
   double minDuration = 0.0, maxDuration = 0.0;
@@ -86,14 +89,21 @@ public:
   int qState(int j) const { return j; }
   int qdotState(int j) const { return n_ + j; }
   int activationState(int i) const { return 2 * n_ + i; }
-  /// Compliant-tendon MTUs only (MusculoskeletalDynamics::tendonSlot >= 0).
-  int tendonState(int i) const { return 2 * n_ + m_ + dynamics_.tendonSlot(i); }
-  int motorState(int k) const { return 2 * n_ + m_ + numTendon_ + k; }
+  /// The MTU states, by their slot (MusculoskeletalDynamics::mtuStateSlot),
+  /// and their rate controls.
+  int mtuStateOfSlot(int slot) const { return 2 * n_ + m_ + slot; }
+  int mtuRateControlOfSlot(int slot) const { return n_ + m_ + slot; }
+  /// MTU i's state of kind `kind` and its rate (where it has one:
+  /// dynamics().mtuStateSlot(i, kind) >= 0).
+  int mtuState(int i, int kind) const { return mtuStateOfSlot(dynamics_.mtuStateSlot(i, kind)); }
+  int mtuRateControl(int i, int kind) const { return mtuRateControlOfSlot(dynamics_.mtuStateSlot(i, kind)); }
+  int motorState(int k) const { return 2 * n_ + m_ + numMtuStates_ + k; }
   int qddotControl(int j) const { return j; }
   int activationRateControl(int i) const { return n_ + i; }
-  int tendonRateControl(int i) const { return n_ + m_ + dynamics_.tendonSlot(i); }  ///< compliant only
-  int motorControl(int k) const { return n_ + m_ + numTendon_ + k; }
-  bool compliant(int muscle) const { return dynamics_.tendonSlot(muscle) >= 0; }
+  int motorControl(int k) const { return n_ + m_ + numMtuStates_ + k; }
+  /// The node column of MTU i's input `input` (MtuInputIndex: a, its own
+  /// states, their rates); -1 for l_MT and v_MT, which depend on q and qdot.
+  int mtuInputColumn(int i, int input) const;
   /// The mirror of each state: x_f[i] = sign[i] * x_0[partner[i]].
   const std::vector<int>& stateMirror() const { return stateMirror_; }
   const std::vector<int>& stateMirrorSign() const { return stateMirrorSign_; }
@@ -118,8 +128,8 @@ public:
 
   /// The cold start (DESIGN.md): the pelvis moving forward at the target
   /// speed at its default height, every other coordinate at its default,
-  /// activations 0.1, tendon forces in equilibrium, over the guessed
-  /// half-cycle duration.
+  /// activations 0.1, the MTU models' own states as they start them (Hill:
+  /// tendon forces in equilibrium), over the guessed half-cycle duration.
   ocp::Trajectory coldStart() const;
   /// The guessed half-cycle duration: half the stride of Alexander's
   /// dynamic-similarity relation lambda = 2.3 h (v^2 / (g h))^0.3.
@@ -149,7 +159,7 @@ private:
   MusculoskeletalDynamics dynamics_;
   GaitProblemSettings settings_;
   int n_, m_, k_;
-  int numTendon_ = 0;  ///< MTUs with a tendon-force state
+  int numMtuStates_ = 0;  ///< the MTU model's own states, all MTUs
   int forward_ = -1;
   int baseNode_ = -1;
   double bodyWeight_ = 0.0;

@@ -2,7 +2,7 @@
 // GaitSolution: the full gait cycle from a solved half cycle (the mirrored
 // half appended), with everything a biomechanist reads off a simulation:
 // coordinates, speeds, accelerations, muscle activations and excitations,
-// tendon and muscle forces, motor torques, per-contact ground reaction
+// muscle forces and the MTU model's own outputs, motor torques, per-contact ground reaction
 // forces and centres of pressure, the whole-body COM, and angular momentum
 // about the whole-body COM, total and per segment; and the gait metrics of
 // gait_metrics.hpp.
@@ -68,7 +68,10 @@ struct GaitSolution {
   /// Full cycle, rows at the same times in every table (seconds from 0 to
   /// the stride duration). Angles in radians here; writers convert.
   TimeSeriesTable coordinates, speeds, accelerations;
-  TimeSeriesTable activations, excitations, normTendonForces, muscleForces;  ///< per muscle
+  TimeSeriesTable activations, excitations, muscleForces;  ///< per muscle
+  /// Per muscle, the MTU model's own tables (MtuModel::outputs: Hill and
+  /// simple write the normalised tendon force), in its order.
+  std::vector<TimeSeriesTable> mtuOutputs;
   TimeSeriesTable motorActivations, motorTorques;                           ///< per motor
   /// Per contact: force on the foot (x, y, z, ground axes, N) and centre of
   /// pressure (x, y, z); per side ("_r"/"_l" of the contact names): the

@@ -5,41 +5,29 @@
 //
 //   skeletal residual  R = ID(q, qdot, qddot; contact loads(q, qdot))
 //                          - sum_m r_m(q) F_m - tau_passive(q, qdot) - tau_motor(a_m)
-//   tendon residual    T_m = De Groote 2016 force equilibrium (Hill model only)
+//   MTU residuals      T = the MTU model's own rows (Hill: De Groote 2016
+//                          tendon equilibrium; simple: none)
 //
 // Muscle geometry (length, lengthening speed, moment arms) comes from the
-// fitted polynomials, so its derivatives are those of the polynomials. With
-// the simple (tanh-passive) model there is no tendon state and no T.
+// fitted polynomials, so its derivatives are those of the polynomials. The
+// MTU force F_m and the rows T come from the problem's MTU model
+// (gait/mtu_model.hpp), which this chains with the geometry.
 // Equations: docs/gait-problem.md.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "predgait/actuator/passive_joint_torque.hpp"
 #include "predgait/contact/smooth_sphere_contact.hpp"
+#include "predgait/gait/mtu_model.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/model/model.hpp"
 #include "predgait/multibody/inverse_dynamics.hpp"
 #include "predgait/multibody/tree_data.hpp"
 #include "predgait/muscle/activation_dynamics.hpp"
-#include "predgait/muscle/hill_mtu.hpp"
-#include "predgait/muscle/simple_mtu.hpp"
 
 namespace predgait::gait {
-
-enum class MuscleModel { Hill, Simple };
-
-struct MuscleModelSettings {
-  MuscleModel model = MuscleModel::Hill;
-  /// Simple model: F_max of every MTU as this many body weights (the seed
-  /// study's 2.15); <= 0 keeps each MTU's own F_max from the model file.
-  double simpleMaxForceBodyWeights = 2.15;
-  /// Simple model: k_MTU for MTUs whose file gives none (seed study: 2).
-  double simplePassiveStiffness = 2.0;
-  /// Hill model: treat every tendon as rigid (otherwise only MTUs whose
-  /// file says rigid_tendon, e.g. OpenSim's ignore_tendon_compliance).
-  bool rigidTendons = false;
-};
 
 class MusculoskeletalDynamics {
 public:
@@ -48,15 +36,26 @@ public:
 
   const Model& model() const { return *model_; }
   const MuscleModelSettings& settings() const { return settings_; }
-  /// True if any MTU has a compliant tendon (a normalised tendon force state).
-  bool hasTendonStates() const { return numTendonStates() > 0; }
-  int numTendonStates() const { return numTendonStates_; }
-  /// The MTU's index among the tendon states, -1 for a rigid tendon or the
-  /// simple model.
-  int tendonSlot(int muscle) const { return tendonSlot_[muscle]; }
-  /// How the MTU's force is computed.
-  enum class MtuKind { Compliant, Rigid, Simple };
-  MtuKind kind(int muscle) const { return kind_[muscle]; }
+  /// The MTU model (settings().model) with every MTU's parameters.
+  const MtuModel& mtuModel() const { return *mtuModel_; }
+  /// The MTUs' own states (MtuModel::hasState), all MTUs: kind by kind, MTU
+  /// by MTU within a kind (the NLP's order).
+  int numMtuStates() const { return numMtuStates_; }
+  /// The index of MTU `muscle`'s state of kind `kind` among them, -1 if it
+  /// has none.
+  int mtuStateSlot(int muscle, int kind) const { return mtuStateSlot_[muscle][kind]; }
+  /// MTU `muscle`'s own states' slots, in kind order (its inputs
+  /// kMtuFirstState + s and their rates follow them).
+  const std::vector<int>& mtuStates(int muscle) const { return ownStates_[muscle]; }
+  /// The MTU models' residual rows, MTU by MTU; MTU `muscle`'s start at
+  /// mtuResidualRow(muscle).
+  int numMtuResiduals() const { return numMtuResiduals_; }
+  int mtuResidualRow(int muscle) const { return residualRow_[muscle]; }
+  const std::vector<MtuResidual>& mtuResiduals(int muscle) const { return residuals_[muscle]; }
+  /// The inputs F of MTU `muscle` depends on (MtuModel::forceInputs), and
+  /// those of its residual row `row`.
+  const std::vector<int>& forceInputs(int muscle) const { return forceInputs_[muscle]; }
+  const std::vector<int>& residualInputs(int muscle, int row) const { return residualInputs_[muscle][row]; }
   int numCoordinates() const { return n_; }
   int numMuscles() const { return static_cast<int>(muscles_.size()); }
   int numContacts() const { return static_cast<int>(contacts_.size()); }
@@ -66,8 +65,6 @@ public:
     std::string name;
     std::vector<int> coordinates;  ///< spanned coordinates (polynomial variables)
     muscle::MultivariatePolynomial polynomial;
-    muscle::HillMtuParameters hill;
-    muscle::SimpleMtuParameters simple;
     muscle::ActivationTimeConstants timeConstants;
     int mirror = -1;
   };
@@ -92,15 +89,15 @@ public:
   const std::vector<int>& limitTorqueCoordinates() const { return limited_; }
 
   /// One node's variables (physical units): n coordinates, m muscles, k
-  /// motors. The tendon arrays hold numTendonStates() values, indexed by
-  /// tendonSlot().
+  /// motors. The MTU state arrays hold numMtuStates() values, indexed by
+  /// mtuStateSlot().
   struct Input {
     const double* q = nullptr;
     const double* qdot = nullptr;
     const double* qddot = nullptr;
     const double* activation = nullptr;
-    const double* normTendonForce = nullptr;
-    const double* normTendonForceRate = nullptr;
+    const double* mtuStates = nullptr;
+    const double* mtuStateRates = nullptr;
     const double* motorActivation = nullptr;
   };
 
@@ -111,10 +108,9 @@ public:
     // Per muscle: geometry and force.
     std::vector<muscle::MtuGeometry> geometry;
     std::vector<Eigen::VectorXd> spannedQ, spannedQdot;
-    std::vector<muscle::HillMtuOutput> hill;
-    std::vector<muscle::RigidTendonMtuOutput> rigid;
-    std::vector<muscle::SimpleMtuOutput> simple;
-    Eigen::VectorXd muscleForce;  ///< tendon force (Hill) or MTU force (simple), N
+    std::vector<Eigen::VectorXd> mtuInputs;  ///< MtuInputIndex order
+    std::vector<MtuEvaluation> mtu;
+    Eigen::VectorXd muscleForce;  ///< the MTU forces F, N
     // Per contact.
     std::vector<contact::SmoothSphereContactOutput> contact;
     // Per coordinate.
@@ -123,15 +119,15 @@ public:
 
     // ---- results
     Eigen::VectorXd skeletalResidual;  ///< n
-    Eigen::VectorXd tendonResidual;    ///< m (Hill)
+    Eigen::VectorXd mtuResidual;       ///< numMtuResiduals()
     // Skeletal residual partials (dense, n rows).
     Eigen::MatrixXd dR_dq, dR_dqdot, dR_dqddot;  ///< n x n
-    Eigen::MatrixXd dR_dActivation;              ///< n x m (rigid-tendon and simple MTUs)
-    Eigen::MatrixXd dR_dNormTendonForce;         ///< n x m (compliant MTUs)
+    Eigen::MatrixXd dR_dActivation;              ///< n x m (where F depends on a)
+    Eigen::MatrixXd dR_dMtuState;                ///< n x numMtuStates() (where F depends on it)
     Eigen::MatrixXd dR_dMotorActivation;         ///< n x k
-    // Tendon residual partials: row m, spanned coordinates only (dense n).
-    Eigen::MatrixXd dT_dq, dT_dqdot;  ///< m x n
-    Eigen::VectorXd dT_dActivation, dT_dNormTendonForce, dT_dNormTendonForceRate;  ///< m
+    // MTU residual partials through the geometry: spanned coordinates only
+    // (dense n); those in the MTU's own variables are mtu[i].dResidual's.
+    Eigen::MatrixXd dT_dq, dT_dqdot;  ///< numMtuResiduals() x n
 
     // Scratch for the contact chain rule.
     Eigen::Matrix<double, 3, Eigen::Dynamic> J, dvdq, Jw, dwdq, dFdq, dFdv, dMdq, dMdv;
@@ -155,9 +151,14 @@ private:
   std::vector<Motor> motors_;
   std::vector<actuator::PassiveJointTorqueParameters> passive_;
   std::vector<int> limited_;
-  std::vector<MtuKind> kind_;
-  std::vector<int> tendonSlot_;
-  int numTendonStates_ = 0;
+  std::shared_ptr<const MtuModel> mtuModel_;
+  std::vector<std::vector<int>> mtuStateSlot_, ownStates_;
+  int numMtuStates_ = 0;
+  std::vector<std::vector<MtuResidual>> residuals_;
+  std::vector<int> residualRow_;
+  int numMtuResiduals_ = 0;
+  std::vector<std::vector<int>> forceInputs_;
+  std::vector<std::vector<std::vector<int>>> residualInputs_;
 };
 
 }  // namespace predgait::gait

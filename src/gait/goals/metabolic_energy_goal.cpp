@@ -6,6 +6,7 @@
 
 #include "goal_support.hpp"
 #include "predgait/gait/gait_problem.hpp"
+#include "predgait/gait/mtu_models/hill_mtu_model.hpp"
 
 namespace predgait::gait {
 
@@ -69,14 +70,15 @@ void MetabolicEnergyGoal::bind(const GaitProblem& problem) {
     columns_.push_back(column);
     return static_cast<int>(columns_.size()) - 1;
   };
+  const auto* hill = dynamic_cast<const HillMtuModel*>(&dyn.mtuModel());
   for (int i = 0; i < dyn.numMuscles(); ++i) {
     const auto& mu = dyn.muscles()[i];
-    if (dyn.kind(i) == MusculoskeletalDynamics::MtuKind::Simple)
-      throw Error("gait problem: " + owner + " needs Hill-type MTUs (the simple model has no fibre state), and MTU " +
-                  mu.name + " uses the simple model");
+    if (!hill)
+      throw Error("gait problem: " + owner + " needs Hill-type MTUs (the " + dyn.mtuModel().name() +
+                  " model has no fibre state), and MTU " + mu.name + " uses the " + dyn.mtuModel().name() + " model");
     Term t;
     t.muscle = i;
-    t.compliant = dyn.kind(i) == MusculoskeletalDynamics::MtuKind::Compliant;
+    t.compliant = hill->compliant(i);
     t.parameters = defaults;
     if (auto it = muscles.find(mu.name); it != muscles.end()) {
       if (it->second.slowTwitchFraction >= 0.0) t.parameters.slowTwitchFraction = it->second.slowTwitchFraction;
@@ -88,8 +90,8 @@ void MetabolicEnergyGoal::bind(const GaitProblem& problem) {
     t.aSlot = slot(problem.nodeX(problem.activationState(i)));
     t.rateSlot = slot(problem.nodeU(problem.activationRateControl(i)));
     if (t.compliant) {
-      t.fSlot = slot(problem.nodeX(problem.tendonState(i)));
-      t.fRateSlot = slot(problem.nodeU(problem.tendonRateControl(i)));
+      t.fSlot = slot(problem.nodeX(problem.mtuState(i, HillMtuModel::kTendonForce)));
+      t.fRateSlot = slot(problem.nodeU(problem.mtuRateControl(i, HillMtuModel::kTendonForce)));
     }
     terms_.push_back(std::move(t));
   }
@@ -100,6 +102,9 @@ muscle::RecoveredExcitation MetabolicEnergyGoal::muscleRate(const Term& t, const
                                                             muscle::MetabolicRateHill& rate) const {
   const GaitProblem& problem = node.problem;
   const auto& mu = problem.dynamics().muscles()[t.muscle];
+  // Hill-type, as bind checked.
+  const muscle::HillMtuParameters& p =
+      static_cast<const HillMtuModel&>(problem.dynamics().mtuModel()).parameters(t.muscle);
   const muscle::MtuGeometry& g = node.dynamics.geometry[t.muscle];
   const double a = node.x[problem.activationState(t.muscle)];
   const auto e = muscle::smoothExcitationFromActivation(mu.timeConstants, a, node.u[problem.activationRateControl(t.muscle)]);
@@ -108,11 +113,11 @@ muscle::RecoveredExcitation MetabolicEnergyGoal::muscleRate(const Term& t, const
     in.length = g.length;
     in.lengtheningSpeed = g.lengtheningSpeed;
     in.activation = a;
-    in.normTendonForce = node.x[problem.tendonState(t.muscle)];
-    in.normTendonForceRate = node.u[problem.tendonRateControl(t.muscle)];
-    muscle::metabolicRateHill(mu.hill, t.parameters, in, e.excitation, rate);
+    in.normTendonForce = node.x[problem.mtuState(t.muscle, HillMtuModel::kTendonForce)];
+    in.normTendonForceRate = node.u[problem.mtuRateControl(t.muscle, HillMtuModel::kTendonForce)];
+    muscle::metabolicRateHill(p, t.parameters, in, e.excitation, rate);
   } else {
-    muscle::metabolicRateRigidTendon(mu.hill, t.parameters, g.length, g.lengtheningSpeed, a, e.excitation, rate);
+    muscle::metabolicRateRigidTendon(p, t.parameters, g.length, g.lengtheningSpeed, a, e.excitation, rate);
   }
   return e;
 }

@@ -91,8 +91,9 @@ private:
   std::vector<double> unit_;
 };
 
-/// mean of (da/dt)² over MTUs and (dF̃_T/dt)² over compliant tendons, 1/s²:
-/// keeps the slack controls of the implicit muscle dynamics smooth.
+/// mean of (da/dt)² over MTUs and of their own states' rates squared (the
+/// Hill model's (dF̃_T/dt)² over compliant tendons), 1/s²: keeps the slack
+/// controls of the implicit muscle dynamics smooth.
 class SlackControlGoal final : public GoalOf<SlackControlGoal> {
 public:
   explicit SlackControlGoal(double weight = 1e-5, DivideBy d = DivideBy::Distance);
@@ -102,7 +103,7 @@ public:
   double evaluate(const GaitNode& node, double* gradient) const override;
 
 private:
-  std::vector<int> tendonColumn_;  ///< per MTU: its gradient slot for dF̃_T/dt, -1 if none
+  std::vector<int> rateColumns_;  ///< MTU i's own rates' gradient slots: [rateColumns_[i], rateColumns_[i + 1])
 };
 
 /// mean over coordinates with a limit-torque law of (τ_limit / (m g h))².
