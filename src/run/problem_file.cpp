@@ -10,6 +10,7 @@
 #include "predgait/core/strict_json.hpp"
 #include "predgait/core/thread_pool.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/gait/mtu_model.hpp"
 #include "predgait/model/model_locator.hpp"
 #include "predgait/run/model_variant.hpp"
 #include "model_edit_reader.hpp"
@@ -175,7 +176,7 @@ GaitRun readProblem(const JsonValue& j, const std::string& folder) {
     mesh.fail("scheme", e.what());
   }
 
-  p.muscles.model = j.choice("muscle_model", "hill", {"hill", "simple"}) == "hill" ? MuscleModel::Hill : MuscleModel::Simple;
+  p.muscles.model = j.choice("muscle_model", p.muscles.model, mtuModelNames());
   const JsonValue simple = j.object("simple_muscle");
   simple.allowOnly({"max_force_body_weights", "passive_stiffness"});
   p.muscles.simpleMaxForceBodyWeights = simple.number("max_force_body_weights", p.muscles.simpleMaxForceBodyWeights);

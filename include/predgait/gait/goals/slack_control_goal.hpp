@@ -4,8 +4,9 @@
 
 namespace predgait::gait {
 
-/// mean of (da/dt)² over MTUs and (dF̃_T/dt)² over compliant tendons, 1/s²:
-/// keeps the slack controls of the implicit muscle dynamics smooth. No
+/// mean of (da/dt)² over MTUs and of their own states' rates squared (the
+/// Hill model's (dF̃_T/dt)² over compliant tendons), 1/s²: keeps the slack
+/// controls of the implicit muscle dynamics smooth. No
 /// parameters of its own.
 class SlackControlGoal final : public GoalOf<SlackControlGoal> {
 public:
@@ -16,7 +17,7 @@ public:
   double evaluate(const GaitNode& node, double* gradient) const override;
 
 private:
-  std::vector<int> tendonColumn_;  ///< per MTU: its gradient slot for dF̃_T/dt, -1 if none
+  std::vector<int> rateColumns_;  ///< MTU i's own rates' gradient slots: [rateColumns_[i], rateColumns_[i + 1])
 };
 
 }  // namespace predgait::gait
