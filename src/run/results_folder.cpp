@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -18,6 +19,22 @@ namespace fs = std::filesystem;
 
 namespace predgait::run {
 
+std::string resultsFolderNameClash(const std::string& name) {
+  auto endsWith = [&](const std::string& tail) {
+    return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (name.find(".tmp-") != std::string::npos)
+    return "\"" + name + "\" holds \".tmp-\", the mark of a staging folder of another results folder beside it "
+           "(NAME.tmp-*); choose a name without it";
+  if (endsWith(".lock"))
+    return "\"" + name + "\" ends in \".lock\", the name of the lock of the results folder \"" +
+           name.substr(0, name.size() - 5) + "\" beside it; choose another name";
+  if (endsWith(".unconverged"))
+    return "\"" + name + "\" ends in \".unconverged\", where runs into \"" + name.substr(0, name.size() - 12) +
+           "\" put a non-converged result; choose another name (or run into \"" +
+           name.substr(0, name.size() - 12) + "\")";
+  return "";
+}
 
 namespace {
 
@@ -36,6 +53,36 @@ bool hasWriteBits(const fs::path& p) {
 // folder predgait's to replace. Anything else (a folder of the user's own
 // .mot data, the folder of the problem file: a mistyped --out) is refused.
 constexpr const char* kMarker = ".predgait-results";
+// What makes a DIR.tmp-* folder predgait's staging folder: this file,
+// created first inside it (naming its run). A DIR.tmp-* folder without it
+// is someone else's and is never removed.
+constexpr const char* kStagingMarker = ".predgait-staging";
+
+bool isStagingFolder(const fs::path& p) {
+  std::error_code ec;
+  return fs::symlink_status(p, ec).type() == fs::file_type::directory &&
+         fs::symlink_status(p / kStagingMarker, ec).type() == fs::file_type::regular;
+}
+
+void writeStagingMarker(const std::string& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error("cannot create " + path + ": " + errnoText());
+  const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  const std::string why = written ? "" : errnoText();
+  ::close(fd);
+  if (!written) throw Error("cannot write " + path + ": " + why);
+}
+
+std::string stagingMarkerText(const std::string& destination) {
+  char host[256] = "";
+  if (::gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "unknown");
+  char when[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  if (::gmtime_r(&now, &utc)) std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return "predgait staging folder of " + destination + ": PID " + std::to_string(::getpid()) + " on " + host +
+         ", created " + when + ".\nRemoved by the next run into " + destination + " (docs/results-folder.md).\n";
+}
 
 void checkReplaceable(const fs::path& dir) {
   std::error_code ec;
@@ -103,6 +150,8 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
   const std::string name = dir.filename().string();
   if (name.empty() || name == "." || name == ".." || dir == dir.root_path())
     throw Error("output folder " + destination + ": names no folder of its own (use a subfolder)");
+  if (const std::string clash = resultsFolderNameClash(name); !clash.empty())
+    throw Error("output folder " + destination + ": " + clash);
   destination_ = destination;
   while (destination_.size() > 1 && destination_.back() == '/') destination_.pop_back();
 
@@ -132,18 +181,26 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
     // Where a non-converged result would go must be usable too, known now
     // rather than after the solve.
     if (!options_.overwrite && holdsConvergedResult(dir.string())) checkReplaceable(dir.string() + ".unconverged");
-    // Holding the lock, every staging folder beside DIR is a dead run's.
+    // Holding the lock, every staging folder beside DIR is a dead run's;
+    // a DIR.tmp-* folder without the staging marker is not predgait's.
     const std::string prefix = name + ".tmp-";
     for (const fs::directory_entry& e : fs::directory_iterator(parent, ec)) {
       const std::string n = e.path().filename().string();
-      if (n.rfind(prefix, 0) == 0 && e.is_directory(ec)) fs::remove_all(e.path(), ec);
+      if (n.rfind(prefix, 0) == 0 && isStagingFolder(e.path())) fs::remove_all(e.path(), ec);
     }
     std::string tmpl = (parent / (prefix + "XXXXXX")).string();
     if (::mkdtemp(tmpl.data()) == nullptr)
       throw Error("output folder " + destination + ": cannot create a folder in " + parent.string() + ": " + errnoText());
-    staging_ = tmpl;
-    ::chmod(staging_.c_str(), 0755);  // mkdtemp makes it 0700; results are meant to be shared
+    stagingRoot_ = tmpl;
+    ::chmod(stagingRoot_.c_str(), 0755);  // mkdtemp makes it 0700; results are meant to be shared
+    // The marker first (it exists from its open on), so whatever happens
+    // next the folder is known as ours.
+    writeStagingMarker(stagingRoot_ + "/" + kStagingMarker, stagingMarkerText(destination_));
+    staging_ = stagingRoot_ + "/" + name;
+    if (::mkdir(staging_.c_str(), 0755) != 0)
+      throw Error("output folder " + destination + ": cannot create " + staging_ + ": " + errnoText());
   } catch (...) {
+    if (!stagingRoot_.empty()) fs::remove_all(stagingRoot_, ec);
     lock_.reset();
     throw;
   }
@@ -151,7 +208,7 @@ ResultsFolder::ResultsFolder(std::string destination, ResultsFolderOptions optio
 
 ResultsFolder::~ResultsFolder() {
   std::error_code ec;
-  if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
+  if (!committed_ && !stagingRoot_.empty()) fs::remove_all(stagingRoot_, ec);
 }
 
 std::string ResultsFolder::commit(bool converged) {
@@ -182,9 +239,9 @@ std::string ResultsFolder::swapIntoPlace(bool converged) {
       throw Error("cannot move " + staging_ + " into place at " + target + ": " + errnoText());
   } else if (!swapPaths(staging_, target)) {
     // No atomic exchange on this file system: two renames, with the old
-    // contents kept under a staging name (removed by the next run) until
-    // the new folder is in place.
-    const std::string aside = staging_ + "-old";
+    // contents kept in the marked staging folder (removed by the next run)
+    // until the new folder is in place.
+    const std::string aside = stagingRoot_ + "/previous";
     if (std::rename(target.c_str(), aside.c_str()) != 0)
       throw Error("cannot move the old " + target + " aside: " + errnoText());
     if (std::rename(staging_.c_str(), target.c_str()) != 0) {
@@ -202,7 +259,7 @@ std::string ResultsFolder::swapIntoPlace(bool converged) {
   } catch (const Error&) {
   }
   // After the exchange the staging path holds the previous contents.
-  if (replacing) fs::remove_all(staging_, ec);
+  fs::remove_all(stagingRoot_, ec);
   return target;
 }
 

@@ -22,6 +22,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/file_lock.hpp"
+#include "predgait/run/results_folder.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -31,7 +32,13 @@ namespace predgait::study {
 
 namespace {
 
-std::string runFolder(const std::string& dir, const std::string& name) { return dir + "/runs/" + name; }
+// A run's results folder; a name that would be another run's lock or
+// staging folder never gets this far (readStudyText), nor one a ladder or
+// bisection makes up later.
+std::string runFolder(const std::string& dir, const std::string& name) {
+  if (const std::string clash = run::resultsFolderNameClash(name); !clash.empty()) throw Error("study run " + clash);
+  return dir + "/runs/" + name;
+}
 
 volatile std::sig_atomic_t gStopSignal = 0;
 extern "C" void onStopSignal(int sig) { gStopSignal = sig; }

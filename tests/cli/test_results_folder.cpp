@@ -64,6 +64,8 @@ protected:
       if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path());
     return files;
   }
+  // The staging folders beside the results (DIR.tmp-XXXXXX, each holding
+  // its marker and the staged results in DIR.tmp-XXXXXX/DIR).
   std::vector<fs::path> staging() const {
     std::vector<fs::path> out;
     for (const fs::directory_entry& e : fs::directory_iterator(root_))
@@ -99,8 +101,9 @@ TEST_F(ResultsFolderTest, SigkillWhileWritingLeavesTheGoodResultIntact) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     bool stopped = false;
     while (!stopped && std::chrono::steady_clock::now() < deadline) {
-      for (const fs::path& s : staging()) {
+      for (const fs::path& root : staging()) {
         std::error_code ec;
+        const fs::path s = root / "result";
         if (fs::exists(s / "coordinates.mot", ec)) {
           ::kill(run.pid(), SIGSTOP);
           stopped = true;
@@ -202,7 +205,9 @@ TEST_F(ResultsFolderTest, LockIsExclusiveAndDiesWithItsProcess) {
   ASSERT_TRUE(fs::exists(root_ / "result.lock"));
   predgait::run::ResultsFolder c(out);  // not blocked
   ASSERT_EQ(staging().size(), 1u) << "the dead run's staging folder is removed";
-  EXPECT_EQ(staging()[0], fs::path(c.staging()));
+  EXPECT_EQ(staging()[0], fs::path(c.staging()).parent_path());
+  EXPECT_TRUE(fs::is_regular_file(staging()[0] / ".predgait-staging")) << "the staging folder carries its marker";
+  EXPECT_NE(slurp(staging()[0] / ".predgait-staging").find("PID " + std::to_string(::getpid())), std::string::npos);
   std::ofstream(fs::path(c.staging()) / "summary.json") << "{\"converged\": true}\n";
   EXPECT_EQ(c.commit(true), out);
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
@@ -258,4 +263,60 @@ TEST_F(ResultsFolderTest, UnusableUnconvergedFolderIsRefusedBeforeTheSolve) {
   EXPECT_NO_THROW(predgait::run::ResultsFolder(out.string(), overwrite));
   EXPECT_TRUE(staging().empty()) << "an uncommitted folder removes its staging folder";
   EXPECT_EQ(slurp(root_ / "result.unconverged" / "thesis.tex"), "mine\n");
+}
+
+// Only predgait's own staging folders (those holding its marker) are
+// cleaned: folders that merely share the DIR.tmp-* name are a user's, or
+// another results folder, and are never touched.
+TEST_F(ResultsFolderTest, CleanupRemovesOnlyMarkedStagingFolders) {
+  const fs::path out = root_ / "sib";
+  fs::create_directories(root_ / "sib.tmp-old");
+  std::ofstream(root_ / "sib.tmp-old" / "notes.txt") << "mine\n";
+  fs::create_directories(root_ / "sib.tmp-keep");  // a finished result of its own
+  std::ofstream(root_ / "sib.tmp-keep" / ".predgait-results") << "x\n";
+  std::ofstream(root_ / "sib.tmp-keep" / "summary.json") << "{\"converged\": true}\n";
+  fs::create_symlink(root_ / "sib.tmp-old", root_ / "sib.tmp-link");  // a link to a folder is not a folder
+  // A dead run's staging folder (marked), as a SIGKILL leaves it.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    new predgait::run::ResultsFolder(out.string());  // never destroyed: as if killed
+    ::_exit(0);
+  }
+  int st = 0;
+  ::waitpid(child, &st, 0);
+  ASSERT_EQ(staging().size(), 4u);
+  std::string err;
+  ASSERT_EQ(solve(problem("good"), out, {}, &err), 0) << err;
+  EXPECT_TRUE(summarySaysConverged(out));
+  EXPECT_EQ(slurp(root_ / "sib.tmp-old" / "notes.txt"), "mine\n");
+  EXPECT_EQ(slurp(root_ / "sib.tmp-keep" / "summary.json"), "{\"converged\": true}\n");
+  EXPECT_TRUE(fs::is_symlink(root_ / "sib.tmp-link"));
+  EXPECT_EQ(staging().size(), 3u) << "the dead run's marked staging folder is removed, nothing else";
+  EXPECT_FALSE(fs::exists(out / ".predgait-staging")) << "the marker stays with the staging folder";
+}
+
+// An --out whose name is another folder's staging folder, lock or
+// non-converged result is refused before anything is created.
+TEST_F(ResultsFolderTest, OutNamesCollidingWithStagingOrLockNamesAreRefused) {
+  const struct {
+    std::string name, message;
+  } cases[] = {
+      {"a.tmp-keep", "\"a.tmp-keep\" holds \".tmp-\""},
+      {"b.lock", "\"b.lock\" ends in \".lock\", the name of the lock of the results folder \"b\""},
+      {"c.unconverged", "\"c.unconverged\" ends in \".unconverged\""},
+  };
+  for (const auto& c : cases) {
+    CliProcess p({"solve", problem("good").string(), "--out", (root_ / c.name).string()}, root_ / "bad");
+    EXPECT_EQ(p.wait(), 1) << c.name;
+    const std::string err = p.err();
+    EXPECT_NE(err.find("output folder " + (root_ / c.name).string() + ": " + c.message), std::string::npos)
+        << c.name << ": " << err;
+    EXPECT_EQ(err.find("predgait: model"), std::string::npos) << c.name << ": the solve was set up: " << err;
+    EXPECT_FALSE(fs::exists(root_ / c.name)) << c.name;
+    EXPECT_FALSE(fs::exists(root_ / (c.name + ".lock"))) << c.name;
+  }
+  EXPECT_TRUE(staging().empty());
+  EXPECT_EQ(predgait::run::resultsFolderNameClash("speed_1.2"), "");
+  EXPECT_EQ(predgait::run::resultsFolderNameClash("locked.tmp"), "");
 }

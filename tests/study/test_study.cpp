@@ -114,6 +114,19 @@ TEST(Study, BadStudyFilesAreRefusedBeforeAnySolve) {
   expectStudyError("\"runs\": [{\"name\": \"a\", \"set\": {\"speed.x\": 1}}]", "which is not an object");
 }
 
+// A run named like another run's lock, staging folder or non-converged
+// result (run b.lock would break run b; run a would delete a.tmp-keep) is
+// refused naming the study file and the run, before any folder is made.
+TEST(Study, RunNamesCollidingWithLockOrStagingNamesAreRefused) {
+  expectStudyError("\"runs\": [{\"name\": \"b\"}, {\"name\": \"b.lock\"}]",
+                   "<study file>: run \"b.lock\" ends in \".lock\", the name of the lock of the results folder \"b\"");
+  expectStudyError("\"runs\": [{\"name\": \"a\"}, {\"name\": \"a.tmp-keep\"}]",
+                   "<study file>: run \"a.tmp-keep\" holds \".tmp-\"");
+  expectStudyError("\"runs\": [{\"name\": \"c.unconverged\"}]", "run \"c.unconverged\" ends in \".unconverged\"");
+  // A grid's made-up names too.
+  expectStudyError("\"grid\": {\"model\": [\"m.lock\"]}", "run \"model_m.lock\" ends in \".lock\"");
+}
+
 TEST(Study, GridIsTheProductOfItsLists) {
   const fs::path d = scratch("grid");
   const Study s = readStudyFile(writeStudy(d, "\"grid\": {\"speed\": [1, 1.5], \"mesh.intervals\": [3, 4, 5]}").string());
