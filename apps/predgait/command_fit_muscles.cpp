@@ -31,10 +31,7 @@ int runFitMuscles(const Args& given) {
     settings.fit.lengthTolerance = parsePositiveDouble(*v, "--tolerance");
     settings.fit.momentArmTolerance = settings.fit.lengthTolerance;
   }
-  if (args.size() != 1) {
-    std::cerr << usage;
-    return 2;
-  }
+  requireArguments(args, {"MODEL"}, usage);
   const Model model(run::readModelFile(args[0]));
   const geometry::MuscleGeometrySet set = geometry::loadOrFitMuscleGeometry(model, settings, refit);
 

@@ -188,10 +188,7 @@ int runInfo(const Args& given) {
   options.ignore = takeRepeatedOption(args, "--ignore");
   options.strict = takeFlag(args, "--strict");
   const auto editsFile = takeOption(args, "--edits");
-  if (args.size() != 1) {
-    std::cerr << kInfoUsage;
-    return 2;
-  }
+  requireArguments(args, {"MODEL"}, kInfoUsage);
   // An OpenSim model may need components left out to load at all.
   const bool defaults = options.ignore.empty() && !options.strict;
   ModelSpec spec = defaults ? run::readModelFile(args[0]) : importOsimFile(args[0], options);

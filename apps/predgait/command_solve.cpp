@@ -45,10 +45,9 @@ int runSolve(const Args& given) {
   run::ResultsFolderOptions results;
   results.overwrite = takeFlag(args, "--overwrite");
   const auto out = takeOption(args, "--out");
-  if (args.size() != 1 || (!out && !printProblem)) {
-    std::cerr << kSolveUsage;
-    return 2;
-  }
+  requireArguments(args, {"PROBLEM_FILE"}, kSolveUsage);
+  if (!out && !printProblem) throw UsageError(std::string("missing --out DIR (or --print-problem)\n") + kSolveUsage);
+  if (out && printProblem) throw UsageError(std::string("--print-problem solves nothing: drop --out\n") + kSolveUsage);
   const run::GaitRun study = run::readProblemFile(args[0]);
   if (printProblem) {
     // The composition the solve would use, defaults filled in, in problem-file form.
@@ -74,10 +73,7 @@ int runCheckDerivatives(const Args& given) {
   double hessianTolerance = 1e-5;
   if (const auto t = takeOption(args, "--hessian-tolerance"))
     hessianTolerance = parsePositiveDouble(*t, "--hessian-tolerance");
-  if (args.size() != 1) {
-    std::cerr << kCheckUsage;
-    return 2;
-  }
+  requireArguments(args, {"PROBLEM_FILE"}, kCheckUsage);
   const run::GaitRun study = run::readProblemFile(args[0]);
   const solver::DerivativeCheckReport report = run::checkGaitRunDerivatives(study, std::cerr);
   std::cout << report.describe() << "\n";

@@ -44,24 +44,15 @@ int runStudyCommand(const Args& given) {
     return 0;
   }
   if (const auto dir = takeOption(args, "--status")) {
-    if (!args.empty()) {
-      std::cerr << kStudyUsage;
-      return 2;
-    }
+    requireArguments(args, {}, kStudyUsage);
     return study::reportStudyStatus(*dir, std::cout);
   }
   if (const auto dir = takeOption(args, "--collect")) {
-    if (!args.empty()) {
-      std::cerr << kStudyUsage;
-      return 2;
-    }
+    requireArguments(args, {}, kStudyUsage);
     return study::collectStudy(*dir, std::cout);
   }
   if (const auto chain = takeOption(args, "--chain")) {
-    if (args.size() != 1) {
-      std::cerr << kStudyUsage;
-      return 2;
-    }
+    requireArguments(args, {"DIR"}, kStudyUsage);
     study::StudyRunnerOptions options;
     options.binary = selfBinary();
     if (chain->empty() || chain->size() > 9 || chain->find_first_not_of("0123456789") != std::string::npos)
@@ -79,11 +70,11 @@ int runStudyCommand(const Args& given) {
   options.jobs = cores > 0 ? static_cast<int>(cores) : 1;
   if (const auto j = takeOption(args, "--jobs")) options.jobs = parsePositiveInt(*j, "--jobs");
   const auto out = takeOption(args, "--out");
-  if (args.size() != 1 || !out || (!slurm && (slurmOptions.dryRun || !slurmOptions.partition.empty() ||
-                                              !slurmOptions.time.empty()))) {
-    std::cerr << kStudyUsage;
-    return 2;
-  }
+  requireArguments(args, {"STUDY.json"}, kStudyUsage);
+  if (!out) throw UsageError(std::string("missing --out DIR\n") + kStudyUsage);
+  if (!slurm && (slurmOptions.dryRun || !slurmOptions.partition.empty() || !slurmOptions.time.empty()))
+    throw UsageError(std::string(slurmOptions.dryRun ? "--dry-run" : !slurmOptions.partition.empty() ? "--partition" : "--time") +
+                     " is an option of --slurm\n" + kStudyUsage);
   // Every check of the study file and of its runs' problems, before anything runs.
   const study::Study study = study::readStudyFile(args[0]);
   if (slurm) return study::submitStudy(study, *out, selfBinary(), slurmOptions, std::cout);

@@ -2,6 +2,8 @@
 // on one line naming the file, element and line, with a non-zero exit.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -9,6 +11,7 @@
 #include "commands.hpp"
 #include "predgait/config.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/run/results_folder.hpp"
 
 namespace predgait::cli {
 
@@ -19,19 +22,70 @@ bool takeFlag(Args& args, const std::string& flag) {
   return true;
 }
 
+namespace {
+// The value after the option at `it` (both removed).
+std::string takeValue(Args& args, Args::iterator it) {
+  const std::string option = *it;
+  if (it + 1 == args.end()) throw UsageError(option + " needs a value");
+  std::string value = *(it + 1);
+  if (value.size() > 2 && value.compare(0, 2, "--") == 0)
+    throw UsageError(option + " needs a value, not the option " + value);
+  args.erase(it, it + 2);
+  return value;
+}
+}  // namespace
+
 std::optional<std::string> takeOption(Args& args, const std::string& option) {
   const auto it = std::find(args.begin(), args.end(), option);
   if (it == args.end()) return std::nullopt;
-  if (it + 1 == args.end()) throw predgait::Error(option + " needs a value");
-  std::string value = *(it + 1);
-  args.erase(it, it + 2);
+  std::string value = takeValue(args, it);
+  if (const auto again = std::find(args.begin(), args.end(), option); again != args.end())
+    throw UsageError(option + " is given twice (" + option + " " + value +
+                     (again + 1 == args.end() ? std::string() : ", " + option + " " + *(again + 1)) + "); give it once");
   return value;
 }
 
 std::vector<std::string> takeRepeatedOption(Args& args, const std::string& option) {
   std::vector<std::string> values;
-  while (const auto v = takeOption(args, option)) values.push_back(*v);
+  for (auto it = std::find(args.begin(), args.end(), option); it != args.end();
+       it = std::find(args.begin(), args.end(), option))
+    values.push_back(takeValue(args, it));
   return values;
+}
+
+void requireArguments(const Args& rest, const std::vector<std::string>& names, const std::string& usage) {
+  for (const std::string& a : rest)
+    if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a + "\n" + usage);
+  if (rest.size() < names.size()) {
+    std::string missing;
+    for (size_t i = rest.size(); i < names.size(); ++i) missing += (missing.empty() ? "" : " and ") + names[i];
+    throw UsageError("missing " + missing + "\n" + usage);
+  }
+  if (rest.size() > names.size())
+    throw UsageError("unexpected argument " + rest[names.size()] + " (after " +
+                     (names.empty() ? std::string("the options") : names.back()) + ")\n" + usage);
+}
+
+void checkOutputFile(const std::string& path, const std::string& signature, const std::string& writtenBy,
+                     bool resultsFolderFileAllowed) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) return;
+  if (fs::is_directory(st)) throw predgait::Error(path + ": is a folder; give the output file's name");
+  if (!fs::is_regular_file(st))
+    throw predgait::Error(path + ": exists and is not a regular file (a FIFO, device or socket); refusing to replace it");
+  const fs::path folder = fs::absolute(path, ec).parent_path();
+  if (!resultsFolderFileAllowed && run::ResultsFolder::isResultsFolder(folder.string()))
+    throw predgait::Error(path + ": is a file of the results folder " + folder.string() +
+                          ", which only a run into it replaces (as a whole); refusing to overwrite it (write elsewhere)");
+  std::string head(1024, '\0');
+  std::ifstream in(path, std::ios::binary);
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.find(signature) == std::string::npos)
+    throw predgait::Error(path + ": exists and was not written by " + writtenBy + " (it does not begin with \"" +
+                          signature + "\"); refusing to overwrite it (remove it first, or choose another name)");
 }
 
 int parsePositiveInt(const std::string& text, const std::string& what) {
@@ -114,6 +168,9 @@ int main(int argc, char** argv) {
   }
   try {
     return found->second(args);
+  } catch (const UsageError& e) {
+    std::cerr << "predgait " << verb << ": " << e.what() << (std::string(e.what()).find('\n') == std::string::npos ? "\n" : "");
+    return 2;
   } catch (const predgait::Error& e) {
     std::cerr << "predgait " << verb << ": " << e.what() << "\n";
     return 1;

@@ -1,11 +1,13 @@
 #include "predgait/core/atomic_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -47,7 +49,9 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   }
 }
 
-std::string readInputFile(const std::string& path, const std::string& kind) {
+namespace {
+
+std::string readInput(const std::string& path, const std::string& kind) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(SourceLocation{path, 0}, "", "is a directory, not a " + kind);
@@ -63,13 +67,61 @@ std::string readInputFile(const std::string& path, const std::string& kind) {
   }
 }
 
+const char* fileKind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISDIR(mode)) return "a directory";
+  return "a special file";
+}
+
+}  // namespace
+
+std::string readInputFile(const std::string& path, const std::string& kind) {
+  std::string text = readInput(path, kind);
+  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+    throw InputError(SourceLocation{path, line}, "",
+                     "holds a NUL byte (byte " + std::to_string(nul) + " of " + std::to_string(text.size()) +
+                         "): a " + kind + " is text, and what follows a NUL would be ignored");
+  }
+  return text;
+}
+
+std::string readBinaryInputFile(const std::string& path, const std::string& kind) { return readInput(path, kind); }
+
 std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open file: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw Error(path + ": cannot read file");
-  return ss.str();
+  // O_NONBLOCK: opening a FIFO without a writer would wait forever. The
+  // type is checked on the open file itself, so nothing can swap it after.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw Error(path + ": cannot open file: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw Error(path + ": cannot read file: " + std::strerror(err));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw Error(path + ": is " + std::string(fileKind(st.st_mode)) + ", not a regular file; predgait reads regular files only");
+  }
+  std::string text;
+  text.reserve(static_cast<size_t>(st.st_size));
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw Error(path + ": cannot read file: " + std::strerror(err));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<size_t>(n));
+  }
+  ::close(fd);
+  return text;
 }
 
 }  // namespace predgait

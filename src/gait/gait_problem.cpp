@@ -6,6 +6,7 @@
 
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
+#include "predgait/gait/forward_coordinate.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/stations.hpp"
 #include "musculoskeletal_constraints.hpp"
@@ -65,12 +66,7 @@ GaitProblem::GaitProblem(const Model& model, const geometry::MuscleGeometrySet& 
       k_(dynamics_.numMotors()),
       numTendon_(dynamics_.numTendonStates()) {
   requireFinitePositive(settings_.targetSpeed, "the target speed");
-  forward_ = model.findCoordinate(settings_.forwardCoordinate);
-  if (forward_ < 0)
-    throw Error("gait problem: model " + model.name() + " has no coordinate \"" + settings_.forwardCoordinate +
-                "\" (the forward translation)");
-  if (model.coordinate(forward_).kind != AxisKind::Translation)
-    throw Error("gait problem: the forward coordinate \"" + settings_.forwardCoordinate + "\" is not a translation");
+  forward_ = forwardCoordinateIndex(model, settings_.forwardCoordinate);
   for (const auto& [what, overrides] :
        {std::pair{"", &settings_.coordinateBounds}, std::pair{"speed ", &settings_.speedBounds},
         std::pair{"acceleration ", &settings_.accelerationBounds}})

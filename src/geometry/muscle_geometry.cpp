@@ -161,6 +161,12 @@ MuscleGeometrySet loadOrFitMuscleGeometry(const Model& model, const MuscleGeomet
            ".mtu-polynomials";
   const std::string key = cacheKey(model, settings);
   std::error_code ec;
+  // A FIFO, device or folder where the cache goes is someone's: neither
+  // read (a FIFO would block) nor replaced.
+  if (const fs::file_status st = fs::status(file, ec); fs::exists(st) && !fs::is_regular_file(st))
+    throw Error("MTU polynomial cache " + file + ": exists and is not a regular file (" +
+                (fs::is_directory(st) ? "a folder" : fs::is_fifo(st) ? "a FIFO" : "a device or socket") +
+                "); predgait neither reads nor replaces it: remove it, or use a copy of the model elsewhere");
   if (!refit && fs::exists(file, ec)) {
     try {
       const std::string text = readFile(file);

@@ -138,6 +138,8 @@ double Importer::nonNegative(const XMLElement* owner, const char* name, double f
 
 // ------------------------------------------------------------ component tree
 void Importer::index(const XMLElement* e, Node* parentNode) {
+  // <defaults> holds templates of each type ("default"), not components.
+  if (std::string_view(e->Name()) == "defaults") return;
   Node* here = parentNode;
   std::string name = nameOf(e);
   // Model-level sets are named after their type ("bodyset") when unnamed.
@@ -156,7 +158,14 @@ void Importer::index(const XMLElement* e, Node* parentNode) {
     here->element = e;
     here->name = name;
     here->parent = parentNode;
-    parentNode->children.emplace(name, here);  // the first of equal names wins
+    // Two components of one name in one set (two bodies "shank"): socket
+    // paths to either are ambiguous, and OpenSim refuses such a model too.
+    // Deeper down the first wins, and a socket path through it is refused.
+    if (const auto [first, added] = parentNode->children.emplace(name, here); !added) {
+      const bool modelLevel = parentNode == root() || (parentNode->parent == root() && endsWith(parentNode->element->Name(), "Set"));
+      if (modelLevel) failDuplicate(first->second, e);
+      if (!first->second->duplicate) first->second->duplicate = e;
+    }
     nodeOf_[e] = here;
   }
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) index(c, here);
@@ -201,7 +210,22 @@ const XMLElement* Importer::resolve(const XMLElement* owner, const XMLElement* s
   }
   if (!found || found == root())
     fail(socket, "<" + std::string(socket->Name()) + "> " + inQuotes(path) + " names no component of the model");
+  for (const Node* n = found; n && n != root(); n = n->parent)
+    if (n->duplicate) failDuplicate(n, n->duplicate, socket, path);
   return found->element;
+}
+
+void Importer::failDuplicate(const Node* first, const XMLElement* second, const XMLElement* socket,
+                             const std::string& path) const {
+  std::string where;
+  for (const Node* n = first->parent; n && n != root(); n = n->parent) where = "/" + n->name + where;
+  fail(second, component(second),
+       "a second component named " + inQuotes(first->name) + " in " + (where.empty() ? std::string("the model") : where) +
+           " (the first is <" + first->element->Name() + "> at line " + std::to_string(first->element->GetLineNum()) +
+           ")" + (socket ? ", so <" + std::string(socket->Name()) + "> " + inQuotes(path) + " at line " +
+                               std::to_string(socket->GetLineNum()) + " is ambiguous"
+                         : std::string()) +
+           ": components of one owner need unique names, as socket paths name them");
 }
 
 const XMLElement* Importer::socketTarget(const XMLElement* owner, const char* socket) const {

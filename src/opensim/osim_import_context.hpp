@@ -51,6 +51,9 @@ struct Node {
   std::string name;
   Node* parent = nullptr;
   std::map<std::string, Node*> children;
+  /// A later sibling of the same name, if any: a socket path through this
+  /// node is ambiguous.
+  const XMLElement* duplicate = nullptr;
 };
 
 // A frame reduced to the body (or ground) it is fixed in.
@@ -116,6 +119,10 @@ private:
   Node* owningNode(const XMLElement* e) const;
   Node* walk(Node* start, std::string_view path) const;
   const XMLElement* resolve(const XMLElement* owner, const XMLElement* socket, const std::string& path) const;
+  /// Refuses `second`, named as `first` among its siblings (and the socket
+  /// whose path it makes ambiguous, if any).
+  [[noreturn]] void failDuplicate(const Node* first, const XMLElement* second, const XMLElement* socket = nullptr,
+                                  const std::string& path = "") const;
   const XMLElement* socketTarget(const XMLElement* owner, const char* socket) const;
 
   // ------------------------------------------------------------ ignore list

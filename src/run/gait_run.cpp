@@ -8,6 +8,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
+#include "predgait/gait/forward_coordinate.hpp"
 #include "predgait/run/gait_output.hpp"
 #include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model_locator.hpp"
@@ -63,6 +64,8 @@ GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log) {
   if (log)
     for (const std::string& w : model_->spec().warnings) *log << "predgait: warning: " << w << "\n";
   checkLeftRight(*model_, study, log);
+  // Known before the MTU fit, which can take minutes.
+  gait::forwardCoordinateIndex(*model_, settings.forwardCoordinate);
   const geometry::MuscleGeometrySettings fitSettings = geometryFitSettings(*model_, study);
   geometry_ = geometry::loadOrFitMuscleGeometry(*model_, fitSettings);
   if (log) {

@@ -89,8 +89,7 @@ void checkReplaceable(const fs::path& dir) {
   if (!fs::exists(dir, ec)) return;
   if (!fs::is_directory(dir, ec)) throw Error("output folder " + dir.string() + ": exists and is not a folder");
   if (!hasWriteBits(dir)) throw Error("output folder " + dir.string() + ": is read-only");
-  // summary.json: a result of a predgait from before the marker.
-  if (fs::exists(dir / kMarker, ec) || fs::exists(dir / "summary.json", ec)) return;
+  if (ResultsFolder::isResultsFolder(dir.string())) return;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
     throw Error("output folder " + dir.string() + ": holds " + e.path().filename().string() +
                 " but is not a predgait results folder (no " + kMarker +
@@ -129,6 +128,12 @@ bool swapPaths(const fs::path& a, const fs::path& b) {
 
 
 }  // namespace
+
+bool ResultsFolder::isResultsFolder(const std::string& folder) {
+  std::error_code ec;
+  // summary.json: a result of a predgait from before the marker.
+  return fs::exists(fs::path(folder) / kMarker, ec) || fs::exists(fs::path(folder) / "summary.json", ec);
+}
 
 bool ResultsFolder::holdsConvergedResult(const std::string& folder) {
   std::error_code ec;

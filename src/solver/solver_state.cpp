@@ -86,7 +86,7 @@ void writeSolverState(const std::string& path, const SolverState& state) {
 
 SolverState readSolverState(const std::string& path) {
   if (!hostIsLittleEndian()) throw Error(path + ": solver states are read on little-endian machines only");
-  const std::string text = readInputFile(path, "solver state");
+  const std::string text = readBinaryInputFile(path, "solver state");
   size_t pos = 0;
   int line = 0;
   auto nextLine = [&](const char* what) {

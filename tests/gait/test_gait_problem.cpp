@@ -157,7 +157,15 @@ TEST(GaitProblem, BadSettingsAreClearErrorsBeforeSolving) {
   expectError(s, "acceleration lower bound 10");
   s = {};
   s.forwardCoordinate = "hip_flexion_r";
-  expectError(s, "not a translation");
+  expectError(s, "forward_coordinate \"hip_flexion_r\" is a rotation; the forward coordinate must be the x "
+                 "translation of the floating base");
+  // The vertical translation is a translation, but not the forward one.
+  s.forwardCoordinate = "pelvis_ty";
+  expectError(s, "forward_coordinate \"pelvis_ty\" is the floating base's vertical (y) translation; the forward "
+                 "coordinate must be the x translation of the floating base");
+  expectError(s, ": \"pelvis_tx\" in model");
+  s.forwardCoordinate = "pelvis_t";
+  expectError(s, "forward_coordinate \"pelvis_t\": model");
 }
 
 TEST(GaitProblem, CoupledAxesThatDoNotMirrorAreAClearError) {

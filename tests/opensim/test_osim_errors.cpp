@@ -49,6 +49,12 @@ const BadOsim kBadFiles[] = {
     {"wrap_range", "DeGrooteFregly2016Muscle name=\"vasti\"", "<range> 1 5 of PathWrap over \"knee_cap\": 5 is not a point of the path (1..2"},
     {"wrap_negative_radius", "WrapSphere name=\"knee_cap\"", "<radius> must be positive"},
     {"unknown_socket", "PathPoint name=\"vasti-P1\"", "\"/bodyset/femur\" names no component"},
+    {"duplicate_body", "Body name=\"shank\"",
+     "a second component named \"shank\" in /bodyset (the first is <Body> at line 15): components of one owner "
+     "need unique names"},
+    {"duplicate_frame", "PhysicalOffsetFrame name=\"thigh_offset\"",
+     "a second component named \"thigh_offset\" in /jointset/knee (the first is <PhysicalOffsetFrame> at line 42), "
+     "so <socket_parent_frame> \"thigh_offset\" at line 34 is ambiguous"},
     {"tilted_half_space", "ContactHalfSpace name=\"floor\"", "does not face +y"},
     {"locked_actuated", "CoordinateActuator name=\"hip_motor\"", "\"hip_flexion\" is locked"},
 };

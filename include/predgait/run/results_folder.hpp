@@ -57,6 +57,9 @@ public:
 
   /// True if `folder`/summary.json exists and says "converged": true.
   static bool holdsConvergedResult(const std::string& folder);
+  /// True if `folder` is a predgait results folder: it holds the marker
+  /// .predgait-results (or a summary.json, as earlier versions wrote).
+  static bool isResultsFolder(const std::string& folder);
 
 private:
   std::string swapIntoPlace(bool converged);
