@@ -56,7 +56,7 @@ TEST(Osim2dGait, WalksWithKneeCentresThatFollowTheKneeAngle) {
   std::ostringstream log;
   const predgait::gait::GaitSolution s = predgait::run::solveGaitRun(study, (out / "result").string(), log);
   ASSERT_TRUE(s.solve.converged) << s.solve.status << "\n" << log.str();
-  const predgait::Model model = predgait::Model(predgait::importOsimFile(modelFile));
+  const predgait::Model model = predgait::Model::fromFile(modelFile);
   EXPECT_TRUE(model.tree().hasCoupledNodes());
   EXPECT_EQ(model.tree().size(), model.numCoordinates() + 4);
   EXPECT_NEAR(s.metrics.speed, 1.2, 1e-6);
