@@ -1,5 +1,6 @@
 #include "predgait/geometry/muscle_geometry.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <random>
@@ -126,6 +127,36 @@ muscle::MtuGeometrySamples sampleMusclePath(const Model& model, const MusclePath
   return s;
 }
 
+namespace {
+
+// A fit that could not be made at all, said of the MTU and, where one is
+// to blame, of the coordinate: its fit range or its moment arm.
+std::string fitFailure(const Model& model, const MuscleGeometry& mg, const muscle::MtuGeometrySamples& s,
+                       const std::string& why) {
+  std::string coordinates, blame;
+  for (size_t j = 0; j < mg.coordinates.size(); ++j)
+    coordinates += (j ? ", " : "") + model.coordinate(mg.coordinates[j]).name;
+  // A range first: a posture with one infinite coordinate spoils them all.
+  for (size_t j = 0; j < mg.coordinates.size() && blame.empty(); ++j) {
+    const Eigen::Index col = static_cast<Eigen::Index>(j);
+    if (col < s.lower.size() && !(std::isfinite(s.lower[col]) && std::isfinite(s.upper[col])))
+      blame = "; coordinate " + model.coordinate(mg.coordinates[j]).name + " has the fit range [" +
+              text::shortNumber(s.lower[col]) + ", " + text::shortNumber(s.upper[col]) +
+              "], which is not finite (its range in the model, or geometry.ranges)";
+  }
+  for (size_t j = 0; j < mg.coordinates.size() && blame.empty(); ++j) {
+    const Eigen::Index col = static_cast<Eigen::Index>(j);
+    if (col < s.momentArms.cols() && !s.momentArms.col(col).allFinite())
+      blame = "; its moment arm about coordinate " + model.coordinate(mg.coordinates[j]).name +
+              " is not finite at some sampled postures";
+  }
+  if (blame.empty() && !s.lengths.allFinite()) blame = "; its length is not finite at some sampled postures";
+  if (blame.empty() && s.coordinates.rows() == 0) blame = "; no postures were sampled (geometry.samples is 0)";
+  return "muscle " + mg.name + " (spanning " + coordinates + "): " + why + blame;
+}
+
+}  // namespace
+
 MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySettings& settings) {
   MuscleGeometrySet set;
   const std::vector<MusclePath> paths = musclePaths(model);
@@ -143,7 +174,11 @@ MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySett
     const unsigned int seed = settings.seed ^ static_cast<unsigned int>(std::stoull(hashText(canonical).substr(8), nullptr, 16));
     const muscle::MtuGeometrySamples samples =
         sampleMusclePath(model, paths[m], settings.numSamples, seed, &mg.redrawnPostures, &settings);
-    mg.fit = muscle::fitMtuPolynomial(samples, settings.fit);
+    try {
+      mg.fit = muscle::fitMtuPolynomial(samples, settings.fit);
+    } catch (const Error& e) {
+      throw Error(fitFailure(model, mg, samples, e.what()));
+    }
     set.muscles.push_back(std::move(mg));
   }
   return set;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
+#include <sys/stat.h>
 #include <iostream>
 #include <sstream>
 #include <unistd.h>
@@ -99,4 +101,49 @@ TEST_F(GeometryCache, OtherSettingsAreNotServedFromTheCache) {
   std::string err;
   EXPECT_FALSE(load(model, &err).fromCache);
   EXPECT_EQ(err.find("checksum"), std::string::npos) << "a settings change is not corruption: " << err;
+}
+
+// A fit that cannot be made names the MTU, the coordinates it spans and the
+// coordinate to blame, not only the polynomial's own complaint.
+TEST_F(GeometryCache, AFailedFitNamesTheMtuAndTheCoordinate) {
+  const predgait::Model model = predgait::Model::fromFile(modelFile_.string());
+  settings_.coordinateRanges["knee_angle_r"] = {0.0, std::numeric_limits<double>::infinity()};
+  try {
+    geo::fitMuscleGeometry(model, settings_);
+    ADD_FAILURE() << "no error for an infinite fit range";
+  } catch (const predgait::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("muscle "), std::string::npos) << what;
+    EXPECT_NE(what.find("(spanning "), std::string::npos) << what;
+    EXPECT_NE(what.find("; coordinate knee_angle_r has the fit range [0, inf], which is not finite"), std::string::npos)
+        << what;
+  }
+  settings_.coordinateRanges.clear();
+  settings_.numSamples = 0;
+  try {
+    geo::fitMuscleGeometry(model, settings_);
+    ADD_FAILURE() << "no error for no samples";
+  } catch (const predgait::Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("muscle ", 0), 0u) << what;
+    EXPECT_NE(what.find("polynomial fit: no samples; no postures were sampled (geometry.samples is 0)"), std::string::npos)
+        << what;
+  }
+}
+
+// A FIFO (or any file that is not regular) where the cache goes is neither
+// read (the fit would hang) nor replaced.
+TEST_F(GeometryCache, ACacheThatIsNotARegularFileIsRefusedAndKept) {
+  const predgait::Model model = predgait::Model::fromFile(modelFile_.string());
+  const std::string cache = geo::muscleGeometryCacheFile(modelFile_.string());
+  ASSERT_EQ(::mkfifo(cache.c_str(), 0644), 0);
+  try {
+    load(model);
+    ADD_FAILURE() << "no error for a FIFO cache";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("MTU polynomial cache " + cache + ": exists and is not a regular file (a FIFO)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_fifo(cache)) << "the FIFO was replaced";
 }
