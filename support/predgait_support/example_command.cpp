@@ -91,15 +91,22 @@ std::string usage(const ExampleCommand& c) {
 
 // Hands every argument to `handle` with a function that takes the option's
 // value (the next argument; an error if there is none). --help and -h
-// print `help` instead and return false.
+// print `help` instead and return false. An option given twice is an error
+// naming it (the first would be silently lost), but --ipopt, a list.
 using OptionValue = std::function<std::string()>;
 bool forEachOption(int argc, char** argv, const std::string& help,
                    const std::function<void(const std::string&, const OptionValue&)>& handle) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
       std::cout << help;
       return false;
+    }
+  std::vector<std::string> seen;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a != "--ipopt" && a.rfind("--", 0) == 0) {
+      if (std::find(seen.begin(), seen.end(), a) != seen.end()) throw Error(a + " is given twice; give it once");
+      seen.push_back(a);
     }
     handle(a, [&]() -> std::string {
       if (i + 1 >= argc) throw Error(a + " needs a value");
