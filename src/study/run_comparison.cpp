@@ -456,7 +456,18 @@ RunComparisonReport parseRunComparisonReport(const std::string& jsonText, const 
   for (const auto& [key, v] : j.items()) {
     if (key == "comment") continue;
     if (key == "title") r.title = in.text(v, key);
-    else if (key == "basename") r.basename = in.text(v, key);
+    else if (key == "basename") {
+      r.basename = in.text(v, key);
+      // The report's files go beside the study's own (study.json,
+      // results.json, ...), which it must never replace, and nowhere else.
+      if (r.basename.empty() || r.basename.front() == '.' ||
+          r.basename.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+              std::string::npos)
+        in.fail(key, "\"" + r.basename + "\": a file name of letters, digits, '.', '-' and '_' (no folder)");
+      if (r.basename == "study" || r.basename == "results")
+        in.fail(key, "\"" + r.basename + "\" would overwrite the study folder's own " + r.basename +
+                         ".json; choose another name");
+    }
     else if (key == "reference") r.reference = in.text(v, key);
     else if (key == "highlight") r.highlight = in.text(v, key);
     else if (key == "samples") {

@@ -326,6 +326,11 @@ TEST(Study, WarmStartFromAnotherRunAndTheComparisonReport) {
   expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"reference\": \"z\"}",
                    "\"report.reference\">: names no run of the study: z");
   expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"peak_to_peek\": []}", "\"report.peak_to_peek\">: unknown key");
+  // The report never replaces the study folder's own files, nor writes elsewhere.
+  expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"basename\": \"results\"}",
+                   "\"report.basename\">: \"results\" would overwrite the study folder's own results.json");
+  expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"basename\": \"study\"}", "own study.json");
+  expectStudyError("\"runs\": [{\"name\": \"a\"}], \"report\": {\"basename\": \"../x\"}", "(no folder)");
   const fs::path d = scratch("warm");
   const fs::path f = writeStudy(
       d, "\"set\": {\"ipopt.max_iter\": 1000}, \"runs\": [{\"name\": \"base\"}, {\"name\": \"faster\", \"warm_start_from\": \"base\", \"set\": {\"speed\": 1.25}},"
