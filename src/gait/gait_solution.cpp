@@ -1,6 +1,7 @@
 #include "predgait/gait/gait_solution.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
@@ -219,7 +220,7 @@ GaitSolution buildGaitSolution(const GaitProblem& problem, const ocp::Trajectory
       Eigen::Vector3d cop = Eigen::Vector3d::Zero();
       double free = 0.0;
       if (!contact::combinedCenterOfPressure(forces[side], points[side], height, cop, free, 1e-6 * weight)) {
-        cop.setZero();
+        cop.setConstant(std::numeric_limits<double>::quiet_NaN());  // an unloaded foot has none (not the origin)
         free = 0.0;
       }
       s.sideGroundReactions.values.block<1, 3>(r, 7 * side) = f.transpose();

@@ -56,7 +56,7 @@ void writeCsvFile(const std::string& path, const TimeSeriesTable& t) {
   writeFileAtomically(path, os.str());
 }
 
-TimeSeriesTable readStorageFile(const std::string& path) {
+TimeSeriesTable readStorageFile(const std::string& path, UndefinedValues undefined) {
   const std::string text = readInputFile(path, "storage file");
   std::istringstream in(text);
   std::string line;
@@ -123,7 +123,8 @@ TimeSeriesTable readStorageFile(const std::string& path) {
     while (values >> token) {
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
+      const bool defined = std::isfinite(v) || (undefined == UndefinedValues::Allowed && std::isnan(v));
+      if (end == token.c_str() || *end != '\0' || !defined)
         throw InputError({path, lineNo}, "row", "'" + token + "' is not a finite number");
       row.push_back(v);
     }
@@ -131,6 +132,7 @@ TimeSeriesTable readStorageFile(const std::string& path) {
       throw InputError({path, lineNo}, "row",
                        "has " + std::to_string(row.size()) + " values for " + std::to_string(t.columns.size() + 1) +
                            " columns");
+    if (!row.empty() && !std::isfinite(row[0])) throw InputError({path, lineNo}, "row", "the time is not a finite number");
     if (!rows.empty() && !(row[0] > rows.back()[0]))
       throw InputError({path, lineNo}, "row", "time does not increase");
     rows.push_back(std::move(row));

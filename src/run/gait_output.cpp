@@ -1,5 +1,6 @@
 #include "predgait/run/gait_output.hpp"
 #include "predgait/gait/goals/goal_catalog.hpp"
+#include "predgait/gait/gait_warnings.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -248,6 +249,7 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
   j["mechanical_cost_of_transport"] = m.mechanicalCostOfTransport;
   if (m.metabolicCostOfTransport) j["metabolic_cost_of_transport"] = *m.metabolicCostOfTransport;
   j["percent_congruity"] = m.percentCongruity;
+  j["warnings"] = gaitWarnings(s, problem);  // what a biomechanist would not accept (docs/results-folder.md)
   j["alexander_stride_ratio"] = m.alexanderStrideLength > 0.0 ? m.strideLength / m.alexanderStrideLength : 0.0;
   if (m.mtpMotorMidstance) {
     j["mtp_motor_share_midstance"] = m.mtpMotorMidstance->share;

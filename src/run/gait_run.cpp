@@ -9,6 +9,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/gait/forward_coordinate.hpp"
+#include "predgait/gait/gait_warnings.hpp"
 #include "predgait/run/gait_output.hpp"
 #include "predgait/model/mirror_differences.hpp"
 #include "predgait/model/model_locator.hpp"
@@ -257,6 +258,8 @@ GaitSolution solveGaitRun(const GaitRun& study, const std::string& outFolder, st
   const ocp::Trajectory half = nlp.unpack(result.x);
   const Eigen::VectorXd integrals = nlp.integrals(result.x.data());
   GaitSolution solution = buildGaitSolution(setup.problem(), half, integrals, summary);
+  // Said in the log as in summary.json's "warnings" (docs/results-folder.md).
+  for (const std::string& w : gaitWarnings(solution, setup.problem())) log << "predgait: warning: " << w << "\n";
   // The multipliers too, for a later warm start (a solve that stopped
   // before Ipopt reported any has none to keep).
   if (state) solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, *state);

@@ -56,13 +56,14 @@ double sample(const TimeSeriesTable& t, int c, double s) {
 // Warnings name the folder's files by their names alone: a solve builds the
 // page in its staging folder, whose name must not reach the page.
 std::optional<TimeSeriesTable> readOptionalTable(const std::string& folder, const std::string& name,
-                                                 std::vector<std::string>& warnings, const std::string& whatIsLost) {
+                                                 std::vector<std::string>& warnings, const std::string& whatIsLost,
+                                                 UndefinedValues undefined = UndefinedValues::Refused) {
   const std::string file = folder + "/" + name;
   if (!fs::exists(file)) {
     warnings.push_back(name + " not found: " + whatIsLost);
     return std::nullopt;
   }
-  TimeSeriesTable t = readStorageFile(file);
+  TimeSeriesTable t = readStorageFile(file, undefined);
   if (t.numRows() < 1) {
     warnings.push_back(name + " has no rows: " + whatIsLost);
     return std::nullopt;
@@ -259,7 +260,10 @@ Scene buildScene(const std::string& folder, const ViewOptions& options) {
 
   // Ground reactions per side, at the centres of pressure.
   d["ground_reactions"] = json::array();
-  if (auto grf = readOptionalTable(folder, "ground_reactions.mot", warnings, "no ground reaction arrows")) {
+  // The centre of pressure of an unloaded foot is undefined ("nan"): null
+  // in the page, where the viewer hides the arrow.
+  if (auto grf = readOptionalTable(folder, "ground_reactions.mot", warnings, "no ground reaction arrows",
+                                   UndefinedValues::Allowed)) {
     for (const char* side : {"r", "l"}) {
       const std::string prefix = std::string("ground_force_") + side + "_";
       std::vector<int> cols;
@@ -270,10 +274,19 @@ Scene buildScene(const std::string& folder, const ViewOptions& options) {
         continue;
       }
       json force = json::array(), point = json::array();
+      bool undefinedForce = false;
       for (double s : times) {
-        for (int i = 0; i < 3; ++i) force.push_back(fixedPoint(sample(*grf, cols[i], s), kForceUnit));
-        for (int i = 3; i < 6; ++i) point.push_back(fixedPoint(sample(*grf, cols[i], s), kLengthUnit));
+        for (int i = 0; i < 3; ++i) {
+          const double f = sample(*grf, cols[i], s);
+          undefinedForce = undefinedForce || !std::isfinite(f);
+          force.push_back(std::isfinite(f) ? json(fixedPoint(f, kForceUnit)) : json(0));
+        }
+        Eigen::Vector3d p;
+        for (int i = 0; i < 3; ++i) p[i] = sample(*grf, cols[3 + i], s);
+        for (int i = 0; i < 3; ++i) point.push_back(p.allFinite() ? json(fixedPoint(p[i], kLengthUnit)) : json(nullptr));
       }
+      if (undefinedForce)
+        warnings.push_back("ground_reactions.mot: undefined forces of side " + std::string(side) + " drawn as none");
       d["ground_reactions"].push_back({{"side", side}, {"force", force}, {"point", point}});
     }
   }

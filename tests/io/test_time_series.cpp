@@ -1,7 +1,9 @@
 // Storage and CSV files: round trip, atomic replacement, clear errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -62,6 +64,36 @@ TEST(TimeSeries, MalformedStorageNamesFileAndLine) {
   }
   std::ofstream(f) << "x\nversion=1\ntime\tq\n";
   EXPECT_THROW(predgait::readStorageFile(f.string()), predgait::InputError);
+}
+
+// An undefined value (the centre of pressure of an unloaded foot) is
+// written "nan", read back as NaN where the reader allows it, refused with
+// its line everywhere else (a guess, a table that must be numbers); a time
+// is never undefined.
+TEST(TimeSeries, UndefinedValuesAreNanWhereAllowed) {
+  const fs::path f = scratchDir() / "nan.sto";
+  predgait::TimeSeriesTable t = sampleTable();
+  t.values(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  predgait::writeStorageFile(f.string(), t);
+  EXPECT_NE(predgait::readFile(f.string()).find("\tnan\n"), std::string::npos);
+  const predgait::TimeSeriesTable back = predgait::readStorageFile(f.string(), predgait::UndefinedValues::Allowed);
+  EXPECT_TRUE(std::isnan(back.values(2, 1)));
+  EXPECT_DOUBLE_EQ(back.values(2, 0), t.values(2, 0));
+  try {
+    predgait::readStorageFile(f.string());
+    FAIL() << "nan read where it is refused";
+  } catch (const predgait::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.sto:10: <row>: 'nan' is not a finite number"), std::string::npos) << e.what();
+  }
+  std::ofstream(f) << "x\nendheader\ntime\tq\nnan\t1\n";
+  try {
+    predgait::readStorageFile(f.string(), predgait::UndefinedValues::Allowed);
+    FAIL() << "a nan time read";
+  } catch (const predgait::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the time is not a finite number"), std::string::npos) << e.what();
+  }
+  std::ofstream(f) << "x\nendheader\ntime\tq\n0\tinf\n";
+  EXPECT_THROW(predgait::readStorageFile(f.string(), predgait::UndefinedValues::Allowed), predgait::InputError);
 }
 
 // The header's own claims are checked: a duplicated label (one column

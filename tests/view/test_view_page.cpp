@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 
@@ -67,11 +68,15 @@ void writeResultsFolder(const std::string& folder, const Model& model) {
   for (const char* s : {"r", "l"})
     for (const char* v : {"_vx", "_vy", "_vz", "_px", "_py", "_pz"}) g.columns.push_back(std::string("ground_force_") + s + v);
   g.values = Eigen::MatrixXd::Zero(rows, 12);
+  // As a solve writes it: an unloaded foot's centre of pressure is undefined.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int r = 0; r < rows; ++r) {
     g.values(r, 1) = std::max(0.0, 12.0 * std::sin(2.0 * M_PI * q.time[r] / kStride));
     g.values(r, 3) = 2.6 * q.time[r];
     g.values(r, 7) = std::max(0.0, -12.0 * std::sin(2.0 * M_PI * q.time[r] / kStride));
     g.values(r, 9) = 2.6 * q.time[r];
+    for (int side = 0; side < 2; ++side)
+      if (!(g.values(r, 6 * side + 1) > 1e-9)) g.values.block(r, 6 * side + 3, 1, 3).setConstant(nan);
   }
   writeStorageFile(folder + "/ground_reactions.mot", g);
   TimeSeriesTable com;
@@ -194,6 +199,37 @@ TEST(ViewPage, LinkWithoutGeometryIsAPointWithAWarning) {
   EXPECT_NE(page.warnings[0].find("link marker has no geometry"), std::string::npos) << page.warnings[0];
   const nlohmann::json d = embeddedData(page.html);
   EXPECT_TRUE(d["links"].back()["segments"].empty());
+  fs::remove_all(folder);
+}
+
+// An unloaded foot's centre of pressure ("nan" in ground_reactions.mot) is
+// null in the page, where the viewer hides the arrow; a frame between an
+// unloaded and a loaded row too. Loaded frames keep their point.
+TEST(ViewPage, AnUndefinedCentreOfPressureIsNull) {
+  const std::string folder = scratch("cop");
+  writeResultsFolder(folder, tinamou());
+  EXPECT_NE(predgait::readFile(folder + "/ground_reactions.mot").find("\tnan"), std::string::npos);
+  const view::ViewPage page = view::buildViewPage(folder);
+  EXPECT_TRUE(page.warnings.empty()) << page.warnings.front();
+  const nlohmann::json d = embeddedData(page.html);
+  for (const nlohmann::json& g : d["ground_reactions"]) {
+    const int frames = d["frames"].get<int>();
+    int undefined = 0;
+    for (int k = 0; k < frames; ++k) {
+      const bool loaded = g["force"][3 * k + 1].get<long long>() > 0;
+      const bool null = g["point"][3 * k].is_null();
+      EXPECT_EQ(null, g["point"][3 * k + 2].is_null());
+      if (loaded && !null) {
+        EXPECT_GT(g["point"][3 * k].get<long long>(), 0) << k;
+      }
+      if (!loaded) {
+        EXPECT_TRUE(null) << g["side"] << " frame " << k << " is unloaded but has a point";
+      }
+      undefined += null;
+    }
+    EXPECT_GT(undefined, frames / 3) << g["side"];
+    EXPECT_LT(undefined, 2 * frames / 3) << g["side"];
+  }
   fs::remove_all(folder);
 }
 

@@ -11,11 +11,18 @@
 
 namespace predgait {
 
-/// OpenSim storage format, version 1 (tab separated, "endheader").
+/// OpenSim storage format, version 1 (tab separated, "endheader"). An
+/// undefined value (NaN: the centre of pressure of an unloaded foot) is
+/// written "nan", which OpenSim's readers (strtod) read as NaN.
 void writeStorageFile(const std::string& path, const TimeSeriesTable& table);
+
+/// Whether a table may hold undefined values ("nan", read as NaN).
+enum class UndefinedValues { Refused, Allowed };
+
 /// Reads a .sto/.mot (OpenSim storage, any version with an endheader line);
-/// throws InputError naming the file and line on malformed content.
-TimeSeriesTable readStorageFile(const std::string& path);
+/// throws InputError naming the file and line on malformed content: a
+/// value that is not a finite number (but "nan" where `undefined` allows).
+TimeSeriesTable readStorageFile(const std::string& path, UndefinedValues undefined = UndefinedValues::Refused);
 
 /// CSV with a header row "time,label1,...".
 void writeCsvFile(const std::string& path, const TimeSeriesTable& table);

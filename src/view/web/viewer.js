@@ -208,7 +208,9 @@ function update() {
   for (const { data, arrow } of arrows) {
     const force = lerpVec(data.force, k, w).multiplyScalar(FU / L);
     const size = force.length();
-    arrow.visible = size > 0.01 * weight;
+    // The centre of pressure of an unloaded foot is undefined (null): no arrow.
+    const defined = data.point[3 * k] !== null && data.point[3 * (k + 1)] !== null;
+    arrow.visible = defined && size > 0.01 * weight;
     if (arrow.visible) {
       arrow.position.copy(lerpVec(data.point, k, w)).add(offset);
       arrow.setDirection(force.clone().normalize());
