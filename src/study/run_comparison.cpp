@@ -25,10 +25,11 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-TimeSeriesTable readTable(const std::string& folder, const std::string& file) {
+TimeSeriesTable readTable(const std::string& folder, const std::string& file,
+                          UndefinedValues undefined = UndefinedValues::Refused) {
   const std::string path = (fs::path(folder) / file).string();
   if (!fs::exists(path)) throw Error("results folder " + folder + " has no " + file);
-  return readStorageFile(path);
+  return readStorageFile(path, undefined);
 }
 
 // One column of a table, resampled over the cycle.
@@ -95,7 +96,9 @@ RunResults readRunResults(const std::string& name, const std::string& folder) {
     throw Error(summaryPath + ": " + e.what());
   }
   r.coordinates = readTable(folder, "coordinates.mot");
-  r.groundReactions = readTable(folder, "ground_reactions.mot");
+  // An unloaded foot's centre of pressure is undefined (nan); only the
+  // forces are compared.
+  r.groundReactions = readTable(folder, "ground_reactions.mot", UndefinedValues::Allowed);
   r.muscles = readTable(folder, "muscles.sto");
   r.angularMomentum = readTable(folder, "angular_momentum.sto");
   return r;

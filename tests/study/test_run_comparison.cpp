@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "predgait/analysis/principal_components.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
@@ -58,6 +60,7 @@ study::RunResults syntheticRun(const std::string& name, double T, double tailLag
   r.coordinates.values.col(2) = wave(tailLag, amplitude);
   r.groundReactions = table("ground_reactions", t, {"ground_force_r_vx", "ground_force_r_vy", "ground_force_r_px"});
   r.groundReactions.values.col(1) = wave(0.0, 100.0).array() + 100.0;
+  r.groundReactions.values(0, 2) = std::numeric_limits<double>::quiet_NaN();  // as an unloaded foot's centre of pressure
   r.muscles = table("muscles", t, {"a_r_activation", "b_r_activation", "a_l_activation", "a_r_force"});
   r.muscles.values.col(0).setConstant(0.2);
   r.muscles.values.col(1).setConstant(0.4);
