@@ -4,7 +4,7 @@
 
 #include "fuzz_input.hpp"
 #include "predgait/core/error.hpp"
-#include "predgait/run/gait_run.hpp"
+#include "predgait/run/problem_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = predgait::fuzz::writeInput(data, size, ".json");

@@ -76,7 +76,7 @@ TEST(HostileInput, ANulByteInAJsonFileIsRefused) {
   EXPECT_HAS(r.err, (d / "study.json").string() + ":1: holds a NUL byte");
   EXPECT_FALSE(fs::exists(d / "study_out"));
 
-  write(d / "variant.json", "{\"name\": \"v\", \"edits\": []}" + nul + "{}");
+  write(d / "variant.json", "{\"name\": \"v\", \"model_edits\": []}" + nul + "{}");
   r = run(d, {"info", std::string(PREDGAIT_SOURCE_DIR) + "/models/planar_walker/planar_walker.urdf", "--edits",
               (d / "variant.json").string()});
   EXPECT_EQ(r.status, 1);
