@@ -13,7 +13,9 @@ std::string referenceDataDir() {
   else
     dir = (fs::path(PREDGAIT_SOURCE_DIR).parent_path() / "shared" / "reference").string();
   std::error_code ec;
-  return fs::is_directory(dir, ec) ? dir : std::string();
+  if (!fs::is_directory(dir, ec)) return "";
+  ::setenv("PREDGAIT_REFERENCE_DATA", dir.c_str(), 0);  // the default, for ${PREDGAIT_REFERENCE_DATA} in problem files
+  return dir;
 }
 
 }  // namespace predgait
