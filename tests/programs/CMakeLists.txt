@@ -38,6 +38,10 @@ endforeach()
 # time (4 s; 15-20 s with no MTU-polynomial caches of the variants yet).
 predgait_program_test(predgait_study_coelophysis_tail_tests programs 600 PROCESSORS 2)
 
+# README.md names exactly the options each example program's and each
+# predgait command's --help lists (about 2 s: --help only).
+predgait_program_test(readme_lists_every_option programs 120)
+
 # README.md's programs and examples/'s targets each have a test above.
 add_test(NAME programs.every_program_has_a_smoke_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_coverage.py

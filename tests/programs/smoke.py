@@ -14,8 +14,10 @@ The case's folder, BUILD_DIR/programs-test/CASE, is removed when it passes.
 """
 import argparse
 import csv
+import glob
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -540,6 +542,92 @@ def predgait_view(ctx):
         text = contains(html, "<html", "</html>", "planar_walker")
         check(len(text) > 100000, "%s: %d bytes, too small to hold three.js" % (html, len(text)))
     ctx.run("predgait", ["view", ctx.path("no_such_folder")], 1)
+
+
+# ------------------------------------------------------------ README's option lists
+OPTION = re.compile(r"(?<![\w-])(--[a-z][a-z0-9-]*)")
+
+
+def options_in(text):
+    """The --options a text names, --help (every program's) left out."""
+    return set(OPTION.findall(text)) - {"--help"}
+
+
+def help_options(text):
+    """The options a --help text lists: after its "options:" line where it has one."""
+    return options_in(text.split("\noptions:\n", 1)[1] if "\noptions:\n" in text else text)
+
+
+def readme_section(readme, title):
+    m = re.search(r"^## %s\n(.*?)^## " % re.escape(title), readme, re.S | re.M)
+    check(m, "README.md has no section '## %s'" % title)
+    return m.group(1)
+
+
+def readme_example_options(readme):
+    """{program: options} from the bullets of README's "Predicting a gait":
+    '* ... `prog`, `prog2`: `--a X`, `--b`; `prog2` also `--c`.'"""
+    section = readme_section(readme, "Predicting a gait")
+    bullets = re.findall(r"^\* (.*?)(?=^\* |^\s*$)", section, re.S | re.M)
+    programs = {}
+    for bullet in bullets:
+        head, _, body = bullet.partition(": ")
+        parts = body.split(";")
+        common = options_in(parts[0])
+        for name in re.findall(r"`([a-z0-9_]+)`", head):
+            programs[name] = set(common)
+        for part in parts[1:]:
+            also = re.match(r"\s*(.*?) also (.*)", part, re.S)
+            if also:
+                for name in re.findall(r"`([a-z0-9_]+)`", also.group(1)):
+                    check(name in programs, "README.md: %s takes extra options but is not in its bullet" % name)
+                    programs[name] |= options_in(also.group(2))
+    return programs
+
+
+def readme_command_options(readme):
+    """{verb: options} from README's "Command line" lines (code and comment)."""
+    verbs = {}
+    for verb, rest in re.findall(r"^\s+predgait ([a-z][a-z-]*)(.*)$", readme_section(readme, "Command line"), re.M):
+        verbs.setdefault(verb, set()).update(options_in(rest))
+    return verbs
+
+
+@case("readme_lists_every_option")
+def readme_lists_every_option(ctx):
+    # README.md names exactly the options each program's --help lists: each
+    # example program (every one examples/ builds) and each predgait command.
+    with open(os.path.join(ctx.source, "README.md")) as f:
+        readme = f.read()
+    problems = []
+    examples = readme_example_options(readme)
+    built = {os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(ctx.source, "examples", "*.cpp"))}
+    for name in sorted(built - set(examples)):
+        problems.append("README.md lists no options of example program %s" % name)
+    for name in sorted(set(examples) - built):
+        problems.append("README.md lists options of %s, which examples/ does not build" % name)
+    for name in sorted(set(examples) & built):
+        if name == "opensim_2d_walk":
+            try:
+                ctx.reference()  # it reads its model before anything else
+            except Skipped as e:
+                print("not checked: %s (%s)" % (name, e))
+                continue
+        listed = help_options(ctx.run(name, ["--help"], 0))
+        if listed != examples[name]:
+            problems.append("%s: README.md lists %s; --help lists %s" % (name, sorted(examples[name]), sorted(listed)))
+    verbs = readme_command_options(readme)
+    usage = ctx.run("predgait", ["--help"], 0)
+    for verb in re.findall(r"^  ([a-z][a-z-]*) ", usage, re.M):
+        if verb not in verbs:
+            problems.append("README.md's Command line shows no `predgait %s`" % verb)
+            continue
+        listed = help_options(ctx.run("predgait", [verb, "--help"], 0))
+        if listed != verbs[verb]:
+            problems.append("predgait %s: README.md lists %s; --help lists %s" % (verb, sorted(verbs[verb]), sorted(listed)))
+    for p in problems:
+        print("MISMATCH: " + p)
+    check(not problems, "%d program(s) whose README options differ from their --help" % len(problems))
 
 
 def main():
