@@ -8,6 +8,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "predgait/core/error.hpp"
+
 namespace predgait::fuzz {
 
 inline std::string writeInput(const uint8_t* data, size_t size, const std::string& extension) {
@@ -16,6 +18,19 @@ inline std::string writeInput(const uint8_t* data, size_t size, const std::strin
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
                                                                 static_cast<std::streamsize>(size));
   return path;
+}
+
+/// One fuzz input for a reader taking a path (`read(path)`): the bytes go
+/// to this process's own file with `extension`; predgait::Error is the
+/// expected refusal of bad input, anything else reaches the fuzzer.
+template <class Read>
+int readAsFile(const uint8_t* data, size_t size, const std::string& extension, Read&& read) {
+  const std::string path = writeInput(data, size, extension);
+  try {
+    read(path);
+  } catch (const predgait::Error&) {
+  }
+  return 0;
 }
 
 }  // namespace predgait::fuzz

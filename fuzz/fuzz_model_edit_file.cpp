@@ -3,16 +3,12 @@
 // "model_variant" reads it.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "fuzz_input.hpp"
-#include "predgait/core/error.hpp"
 #include "predgait/run/model_variant.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = predgait::fuzz::writeInput(data, size, ".json");
-  try {
-    predgait::run::readModelVariantFile(path);
-  } catch (const predgait::Error&) {
-  }
-  return 0;
+  return predgait::fuzz::readAsFile(data, size, ".json",
+                                    [](const std::string& path) { predgait::run::readModelVariantFile(path); });
 }

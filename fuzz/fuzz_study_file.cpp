@@ -2,16 +2,12 @@
 // run known in advance composed and read as a problem (docs/studies.md).
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "fuzz_input.hpp"
-#include "predgait/core/error.hpp"
 #include "predgait/study/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = predgait::fuzz::writeInput(data, size, ".json");
-  try {
-    predgait::study::readStudyFile(path);
-  } catch (const predgait::Error&) {
-  }
-  return 0;
+  return predgait::fuzz::readAsFile(data, size, ".json",
+                                    [](const std::string& path) { predgait::study::readStudyFile(path); });
 }
