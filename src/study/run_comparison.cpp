@@ -28,10 +28,11 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-TimeSeriesTable readTable(const std::string& folder, const std::string& file) {
+TimeSeriesTable readTable(const std::string& folder, const std::string& file,
+                          UndefinedValues undefined = UndefinedValues::Refused) {
   const std::string path = (fs::path(folder) / file).string();
   if (!fs::exists(path)) throw Error("results folder " + folder + " has no " + file);
-  return readStorageFile(path);
+  return readStorageFile(path, undefined);
 }
 
 // One column of a table, resampled over the cycle.
@@ -98,7 +99,9 @@ RunResults readRunResults(const std::string& name, const std::string& folder) {
     throw Error(summaryPath + ": " + e.what());
   }
   r.coordinates = readTable(folder, "coordinates.mot");
-  r.groundReactions = readTable(folder, "ground_reactions.mot");
+  // An unloaded foot's centre of pressure is undefined (nan); only the
+  // forces are compared.
+  r.groundReactions = readTable(folder, "ground_reactions.mot", UndefinedValues::Allowed);
   r.muscles = readTable(folder, "muscles.sto");
   r.angularMomentum = readTable(folder, "angular_momentum.sto");
   return r;
@@ -435,6 +438,15 @@ RunComparisonReport readRunComparisonReport(const JsonValue& j) {
                            std::pair{"reference", &r.reference}, std::pair{"highlight", &r.highlight},
                            std::pair{"activation_side", &settings.activationSide}})
     if (j.has(key)) *text = j[key].name();
+  // The report's files go beside the study's own (study.json, results.json,
+  // ...), which it must never replace, and nowhere else.
+  if (r.basename.front() == '.' ||
+      r.basename.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+          std::string::npos)
+    j["basename"].fail("\"" + r.basename + "\": a file name of letters, digits, '.', '-' and '_' (no folder)");
+  if (r.basename == "study" || r.basename == "results")
+    j["basename"].fail("\"" + r.basename + "\" would overwrite the study folder's own " + r.basename +
+                           ".json; choose another name");
   settings.samples = j.wholeNumber("samples", settings.samples, ValueRange::between(8, 100000, "samples per cycle"));
   for (auto [key, list] : {std::pair{"peak_to_peak", &settings.amplitudeCoordinates},
                            std::pair{"phase_lags_vs_reference", &settings.lagsAgainstReference},
