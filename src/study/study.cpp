@@ -329,7 +329,7 @@ Study readStudyText(const std::string& text, const std::string& source, const st
   }
   std::set<std::string> names;
   for (const StudyRun& run : check) {
-    if (const std::string clash = resultsFolderNameClash(run.name); !clash.empty()) fail(source, "", "run " + clash);
+    if (const std::string clash = resultsFolderNameClash(run.name); !clash.empty()) j.fail("run " + clash);
     if (s.kind != StudyKind::Bisection && !names.insert(run.name).second)
       j.fail("two runs are named " + run.name);
     readProblemText(composeRunProblem(s, run, ""), source + " (run " + run.name + ")", folder);
