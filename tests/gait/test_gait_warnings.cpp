@@ -25,7 +25,7 @@ struct Walker {
   static gait::GaitProblemSettings settings() {
     gait::GaitProblemSettings s;
     s.targetSpeed = 1.2;
-    s.muscles.model = gait::MuscleModel::Simple;
+    s.muscles.model = "simple";
     return s;
   }
 };
