@@ -17,12 +17,10 @@ namespace predgait::cli {
 int runFitMuscles(const Args& given) {
   Args args = given;
   const char* usage = "usage: predgait fit-muscles MODEL [--json] [--samples N] [--tolerance METRES] [--refit]\n";
-  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << usage
-              << "  Fits (or reloads from MODEL's .mtu-polynomials cache) the MTU geometry polynomials and\n"
-                 "  reports their fit quality. Exit 1 if any MTU missed its thresholds (each is named).\n";
+  if (printedHelp(args, usage,
+                  "  Fits (or reloads from MODEL's .mtu-polynomials cache) the MTU geometry polynomials and\n"
+                  "  reports their fit quality. Exit 1 if any MTU missed its thresholds (each is named).\n"))
     return 0;
-  }
   const bool json = takeFlag(args, "--json");
   geometry::MuscleGeometrySettings settings;
   bool refit = takeFlag(args, "--refit");

@@ -176,13 +176,11 @@ void printText(const Model& model, std::ostream& os) {
 
 int runInfo(const Args& given) {
   Args args = given;
-  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << kInfoUsage
-              << "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving;\n"
-                 "  --strict: the model's warnings (questionable inertias) are errors (.osim models);\n"
-                 "  --edits: of the model as a model-variant file's edits leave it (docs/model-edits.md).\n";
+  if (printedHelp(args, kInfoUsage,
+                  "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving;\n"
+                  "  --strict: the model's warnings (questionable inertias) are errors (.osim models);\n"
+                  "  --edits: of the model as a model-variant file's edits leave it (docs/model-edits.md).\n"))
     return 0;
-  }
   const bool json = takeFlag(args, "--json");
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");

@@ -37,10 +37,7 @@ const char* kCheckUsage =
 
 int runSolve(const Args& given) {
   Args args = given;
-  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << kSolveUsage;
-    return 0;
-  }
+  if (printedHelp(args, kSolveUsage)) return 0;
   const bool printProblem = takeFlag(args, "--print-problem");
   run::ResultsFolderOptions results;
   results.overwrite = takeFlag(args, "--overwrite");
@@ -63,10 +60,7 @@ int runSolve(const Args& given) {
 
 int runCheckDerivatives(const Args& given) {
   Args args = given;
-  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << kCheckUsage;
-    return 0;
-  }
+  if (printedHelp(args, kCheckUsage)) return 0;
   double tolerance = 1e-6;
   if (const auto t = takeOption(args, "--tolerance")) tolerance = parsePositiveDouble(*t, "--tolerance");
   const bool hessian = takeFlag(args, "--hessian");

@@ -39,10 +39,7 @@ std::string selfBinary() {
 
 int runStudyCommand(const Args& given) {
   Args args = given;
-  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << kStudyUsage;
-    return 0;
-  }
+  if (printedHelp(args, kStudyUsage)) return 0;
   if (const auto dir = takeOption(args, "--status")) {
     requireArguments(args, {}, kStudyUsage);
     return study::reportStudyStatus(*dir, std::cout);

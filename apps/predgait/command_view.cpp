@@ -12,14 +12,12 @@ namespace predgait::cli {
 int runView(const Args& given) {
   Args args = given;
   const char* usage = "usage: predgait view OUT_DIR [--html FILE] [--model MODEL]\n";
-  if (takeFlag(args, "--help") || takeFlag(args, "-h")) {
-    std::cout << usage
-              << "  Writes a self-contained HTML page (no network, no server) animating the results folder's\n"
-                 "  gait cycle in 3D; default FILE is OUT_DIR/view.html, default MODEL OUT_DIR/model.urdf\n"
-                 "  (docs/viewer.md). What cannot be drawn is named in warnings, on stderr and on the page.\n"
-                 "  FILE is replaced only if it is a view page (predgait view's or a solve's).\n";
+  if (printedHelp(args, usage,
+                  "  Writes a self-contained HTML page (no network, no server) animating the results folder's\n"
+                  "  gait cycle in 3D; default FILE is OUT_DIR/view.html, default MODEL OUT_DIR/model.urdf\n"
+                  "  (docs/viewer.md). What cannot be drawn is named in warnings, on stderr and on the page.\n"
+                  "  FILE is replaced only if it is a view page (predgait view's or a solve's).\n"))
     return 0;
-  }
   view::ViewOptions options;
   const std::optional<std::string> html = takeOption(args, "--html");
   if (const auto model = takeOption(args, "--model")) options.modelFile = *model;

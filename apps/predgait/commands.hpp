@@ -47,6 +47,9 @@ void requireArguments(const Args& rest, const std::vector<std::string>& names, c
 /// its runs, never edited file by file).
 void checkOutputFile(const std::string& path, const std::string& signature, const std::string& writtenBy,
                      bool resultsFolderFileAllowed = false);
+/// With --help or -h among the arguments: prints the usage and the
+/// command's description to stdout and returns true (the command exits 0).
+bool printedHelp(Args& args, const std::string& usage, const char* description = "");
 int parsePositiveInt(const std::string& text, const std::string& what);
 double parsePositiveDouble(const std::string& text, const std::string& what);
 

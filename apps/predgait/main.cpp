@@ -22,6 +22,12 @@ bool takeFlag(Args& args, const std::string& flag) {
   return true;
 }
 
+bool printedHelp(Args& args, const std::string& usage, const char* description) {
+  if (!takeFlag(args, "--help") && !takeFlag(args, "-h")) return false;
+  std::cout << usage << description;
+  return true;
+}
+
 namespace {
 // The value after the option at `it` (both removed).
 std::string takeValue(Args& args, Args::iterator it) {
@@ -88,29 +94,31 @@ void checkOutputFile(const std::string& path, const std::string& signature, cons
                           signature + "\"); refusing to overwrite it (remove it first, or choose another name)");
 }
 
-int parsePositiveInt(const std::string& text, const std::string& what) {
+namespace {
+// `parse(text, &used)` read whole and positive, or an error naming `what`.
+template <class T, class Parse>
+T parsePositive(const std::string& text, const std::string& what, Parse parse, const char* kind) {
   size_t used = 0;
-  int v = 0;
+  T v = 0;
   try {
-    v = std::stoi(text, &used);
+    v = parse(text, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || v <= 0) throw predgait::Error(what + ": '" + text + "' is not a positive whole number");
+  if (used != text.size() || !(v > 0) || !std::isfinite(static_cast<double>(v)))
+    throw predgait::Error(what + ": '" + text + "' is not a positive " + kind);
   return v;
+}
+}  // namespace
+
+int parsePositiveInt(const std::string& text, const std::string& what) {
+  return parsePositive<int>(text, what, [](const std::string& t, size_t* used) { return std::stoi(t, used); },
+                            "whole number");
 }
 
 double parsePositiveDouble(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(v > 0) || !std::isfinite(v))
-    throw predgait::Error(what + ": '" + text + "' is not a positive number");
-  return v;
+  return parsePositive<double>(text, what, [](const std::string& t, size_t* used) { return std::stod(t, used); },
+                               "number");
 }
 
 }  // namespace predgait::cli

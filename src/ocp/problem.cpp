@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -35,20 +36,34 @@ void Sparsity::clear() {
 
 namespace {
 
-void checkBounds(const Bounds& b, const std::string& what) {
+// The checks return what they checked, so a setter is one line.
+Bounds checkedBounds(const Bounds& b, const std::string& what) {
   if (std::isnan(b.lower) || std::isnan(b.upper) || b.lower > b.upper) {
     std::ostringstream ss;
     ss << what << ": lower bound " << b.lower << " exceeds upper bound " << b.upper;
     throw Error(ss.str());
   }
+  return b;
 }
 
-void checkScale(double s, const std::string& what) {
+double checkedScale(double s, const std::string& what) {
   if (!(s > 0.0) || !std::isfinite(s)) {
     std::ostringstream ss;
     ss << what << ": scale must be positive and finite, got " << s;
     throw Error(ss.str());
   }
+  return s;
+}
+
+// Declares one more named variable or constraint row with its bounds and a
+// default scale; returns its index.
+int appendNamed(std::vector<std::string>& names, std::vector<Bounds>& bounds,
+                std::vector<std::optional<double>>& scales,
+                const std::string& name, const Bounds& b, const std::string& what) {
+  bounds.push_back(checkedBounds(b, what + " " + name));
+  names.push_back(name);
+  scales.emplace_back();
+  return static_cast<int>(names.size()) - 1;
 }
 
 template <class T>
@@ -82,13 +97,10 @@ void checkPattern(const Sparsity& s, int rows, int cols, const std::string& what
 }  // namespace
 
 int Problem::addState(const std::string& name, Bounds path) {
-  checkBounds(path, "state " + name);
-  stateNames_.push_back(name);
-  statePath_.push_back(path);
+  const int i = appendNamed(stateNames_, statePath_, stateScale_, name, path, "state");
   stateInitial_.emplace_back();
   stateFinal_.emplace_back();
-  stateScale_.emplace_back();
-  return numStates() - 1;
+  return i;
 }
 
 int Problem::addState(const std::string& name, Bounds path, Bounds initial, Bounds final) {
@@ -99,27 +111,16 @@ int Problem::addState(const std::string& name, Bounds path, Bounds initial, Boun
 }
 
 int Problem::addControl(const std::string& name, Bounds bounds) {
-  checkBounds(bounds, "control " + name);
-  controlNames_.push_back(name);
-  controlBounds_.push_back(bounds);
-  controlScale_.emplace_back();
-  return numControls() - 1;
+  return appendNamed(controlNames_, controlBounds_, controlScale_, name, bounds, "control");
 }
-
 int Problem::addParameter(const std::string& name, Bounds bounds) {
-  checkBounds(bounds, "parameter " + name);
-  parameterNames_.push_back(name);
-  parameterBounds_.push_back(bounds);
-  parameterScale_.emplace_back();
-  return numParameters() - 1;
+  return appendNamed(parameterNames_, parameterBounds_, parameterScale_, name, bounds, "parameter");
 }
-
 int Problem::addPathConstraint(const std::string& name, Bounds bounds) {
-  checkBounds(bounds, "path constraint " + name);
-  pathNames_.push_back(name);
-  pathBounds_.push_back(bounds);
-  pathScale_.emplace_back();
-  return numPathConstraints() - 1;
+  return appendNamed(pathNames_, pathBounds_, pathScale_, name, bounds, "path constraint");
+}
+int Problem::addBoundaryConstraint(const std::string& name, Bounds bounds) {
+  return appendNamed(boundaryNames_, boundaryBounds_, boundaryScale_, name, bounds, "boundary constraint");
 }
 
 int Problem::addIntegral(const std::string& name) {
@@ -127,77 +128,43 @@ int Problem::addIntegral(const std::string& name) {
   return numIntegrals() - 1;
 }
 
-int Problem::addBoundaryConstraint(const std::string& name, Bounds bounds) {
-  checkBounds(bounds, "boundary constraint " + name);
-  boundaryNames_.push_back(name);
-  boundaryBounds_.push_back(bounds);
-  boundaryScale_.emplace_back();
-  return numBoundaryConstraints() - 1;
-}
-
-void Problem::setStateBounds(int i, Bounds b) {
-  checkBounds(b, "state bounds");
-  at(statePath_, i, "state") = b;
-}
+void Problem::setStateBounds(int i, Bounds b) { at(statePath_, i, "state") = checkedBounds(b, "state bounds"); }
 void Problem::setInitialStateBounds(int i, Bounds b) {
-  checkBounds(b, "initial state bounds");
-  at(stateInitial_, i, "state") = b;
+  at(stateInitial_, i, "state") = checkedBounds(b, "initial state bounds");
 }
 void Problem::setFinalStateBounds(int i, Bounds b) {
-  checkBounds(b, "final state bounds");
-  at(stateFinal_, i, "state") = b;
+  at(stateFinal_, i, "state") = checkedBounds(b, "final state bounds");
 }
-void Problem::setControlBounds(int j, Bounds b) {
-  checkBounds(b, "control bounds");
-  at(controlBounds_, j, "control") = b;
-}
+void Problem::setControlBounds(int j, Bounds b) { at(controlBounds_, j, "control") = checkedBounds(b, "control bounds"); }
 void Problem::setParameterBounds(int k, Bounds b) {
-  checkBounds(b, "parameter bounds");
-  at(parameterBounds_, k, "parameter") = b;
+  at(parameterBounds_, k, "parameter") = checkedBounds(b, "parameter bounds");
 }
 void Problem::setPathConstraintBounds(int r, Bounds b) {
-  checkBounds(b, "path constraint bounds");
-  at(pathBounds_, r, "path constraint") = b;
+  at(pathBounds_, r, "path constraint") = checkedBounds(b, "path constraint bounds");
 }
 void Problem::setBoundaryConstraintBounds(int r, Bounds b) {
-  checkBounds(b, "boundary constraint bounds");
-  at(boundaryBounds_, r, "boundary constraint") = b;
+  at(boundaryBounds_, r, "boundary constraint") = checkedBounds(b, "boundary constraint bounds");
 }
 void Problem::setFinalTimeBounds(Bounds b) {
-  checkBounds(b, "final time bounds");
+  checkedBounds(b, "final time bounds");
   if (!(b.upper > 0.0) || b.lower < 0.0 || !std::isfinite(b.upper))
     throw Error("final time bounds must lie in [0, inf) with a finite, positive upper bound");
   finalTime_ = b;
 }
 
-void Problem::setStateScale(int i, double s) {
-  checkScale(s, "state scale");
-  at(stateScale_, i, "state") = s;
-}
-void Problem::setControlScale(int j, double s) {
-  checkScale(s, "control scale");
-  at(controlScale_, j, "control") = s;
-}
+void Problem::setStateScale(int i, double s) { at(stateScale_, i, "state") = checkedScale(s, "state scale"); }
+void Problem::setControlScale(int j, double s) { at(controlScale_, j, "control") = checkedScale(s, "control scale"); }
 void Problem::setParameterScale(int k, double s) {
-  checkScale(s, "parameter scale");
-  at(parameterScale_, k, "parameter") = s;
+  at(parameterScale_, k, "parameter") = checkedScale(s, "parameter scale");
 }
-void Problem::setFinalTimeScale(double s) {
-  checkScale(s, "final time scale");
-  finalTimeScale_ = s;
-}
+void Problem::setFinalTimeScale(double s) { finalTimeScale_ = checkedScale(s, "final time scale"); }
 void Problem::setPathConstraintScale(int r, double s) {
-  checkScale(s, "path constraint scale");
-  at(pathScale_, r, "path constraint") = s;
+  at(pathScale_, r, "path constraint") = checkedScale(s, "path constraint scale");
 }
 void Problem::setBoundaryConstraintScale(int r, double s) {
-  checkScale(s, "boundary constraint scale");
-  at(boundaryScale_, r, "boundary constraint") = s;
+  at(boundaryScale_, r, "boundary constraint") = checkedScale(s, "boundary constraint scale");
 }
-void Problem::setObjectiveScale(double s) {
-  checkScale(s, "objective scale");
-  objectiveScale_ = s;
-}
+void Problem::setObjectiveScale(double s) { objectiveScale_ = checkedScale(s, "objective scale"); }
 
 int Problem::stateIndex(const std::string& name) const {
   auto it = std::find(stateNames_.begin(), stateNames_.end(), name);

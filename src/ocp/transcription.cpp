@@ -316,22 +316,10 @@ void Transcription::Impl::loadPoint(const double* z) {
 void Transcription::Impl::ensureValues(const double* z) {
   if (valuesValid && samePoint(z)) return;
   loadPoint(z);
-  const int count = static_cast<int>(collocationNodes.size());
-  pool.parallelFor(count, [&](int idx, int worker) {
-    const int n = collocationNodes[idx];
-    NodeInput in;
-    nodeInputs(z, n, worker, in);
-    NodeOutput out;
-    double* f = fV.data() + static_cast<std::size_t>(n) * nx;
-    double* g = gV.data() + static_cast<std::size_t>(n) * ng;
-    double* L = LV.data() + static_cast<std::size_t>(n) * nI;
-    std::fill(f, f + nx, 0.0);
-    std::fill(g, g + ng, 0.0);
-    std::fill(L, L + nI, 0.0);
-    out.f = f;
-    out.g = ng ? g : nullptr;
-    out.L = nI ? L : nullptr;
-    P.evaluateNode(in, out, workspaces[worker].get());
+  evaluateNodes(z, [&](int n, NodeOutput& out) {
+    out.f = zeroedBlock(fV, n, nx);  // nx > 0: validate() refuses a problem without states
+    out.g = zeroedBlock(gV, n, ng);
+    out.L = zeroedBlock(LV, n, nI);
   });
   // Quadrature, serially in node order (bit-identical for any thread count).
   std::fill(weightedL.begin(), weightedL.end(), 0.0);
@@ -347,22 +335,10 @@ void Transcription::Impl::ensureValues(const double* z) {
 void Transcription::Impl::ensureDerivatives(const double* z) {
   ensureValues(z);
   if (derivativesValid) return;
-  const int count = static_cast<int>(collocationNodes.size());
-  pool.parallelFor(count, [&](int idx, int worker) {
-    const int n = collocationNodes[idx];
-    NodeInput in;
-    nodeInputs(z, n, worker, in);
-    NodeOutput out;
-    double* fj = fJ.data() + static_cast<std::size_t>(n) * nPf;
-    double* gj = gJ.data() + static_cast<std::size_t>(n) * nPg;
-    double* Lj = LJ.data() + static_cast<std::size_t>(n) * nPL;
-    std::fill(fj, fj + nPf, 0.0);
-    std::fill(gj, gj + nPg, 0.0);
-    std::fill(Lj, Lj + nPL, 0.0);
-    out.fJac = nPf ? fj : nullptr;
-    out.gJac = nPg ? gj : nullptr;
-    out.LJac = nPL ? Lj : nullptr;
-    P.evaluateNode(in, out, workspaces[worker].get());
+  evaluateNodes(z, [&](int n, NodeOutput& out) {
+    out.fJac = zeroedBlock(fJ, n, nPf);
+    out.gJac = zeroedBlock(gJ, n, nPg);
+    out.LJac = zeroedBlock(LJ, n, nPL);
   });
   evaluateEndpoint(true);
   derivativesValid = true;

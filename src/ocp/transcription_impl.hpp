@@ -3,6 +3,8 @@
 // values, first derivatives), transcription_trajectory.cpp (guesses, pack
 // and unpack) and transcription_hessian.cpp (the Hessian of the
 // Lagrangian). Not installed.
+#include <algorithm>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -126,6 +128,25 @@ struct Transcription::Impl {
     in.t = S.nodeTime(n) * T;
     in.finalTime = T;
     in.node = n;
+  }
+  // Evaluates the problem at every collocation node, in parallel; `outputs(n,
+  // out)` points out's blocks at node n's zeroed slots of the caches.
+  template <class Outputs>
+  void evaluateNodes(const double* z, const Outputs& outputs) {
+    pool.parallelFor(static_cast<int>(collocationNodes.size()), [&](int idx, int worker) {
+      const int n = collocationNodes[idx];
+      NodeInput in;
+      nodeInputs(z, n, worker, in);
+      NodeOutput out;
+      outputs(n, out);
+      P.evaluateNode(in, out, workspaces[worker].get());
+    });
+  }
+  // Node n's block of `width` values in `cache`, zeroed; null if width is 0.
+  static double* zeroedBlock(std::vector<double>& cache, int n, int width) {
+    double* block = cache.data() + static_cast<std::size_t>(n) * width;
+    std::fill(block, block + width, 0.0);
+    return width ? block : nullptr;
   }
   void ensureValues(const double* z);
   void ensureDerivatives(const double* z);

@@ -1,17 +1,18 @@
 #include "predgait/run/gait_output.hpp"
-#include "predgait/gait/goals/goal_catalog.hpp"
-#include "predgait/gait/gait_warnings.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <ostream>
 #include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
+#include "predgait/gait/gait_warnings.hpp"
+#include "predgait/gait/goals/goal_catalog.hpp"
 #include "predgait/io/svg_plot.hpp"
 #include "predgait/io/time_series.hpp"
 #include "predgait/model/model_writer.hpp"
@@ -77,15 +78,20 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
   const Model& model = problem.model();
   const double weight = model.totalMass() * model.spec().gravity.norm();
   const Eigen::VectorXd pc = percentCycle(s.coordinates);
+  // A plot over the gait cycle, in percent.
+  auto overCycle = [](std::string title, std::string yLabel) {
+    svg::LinePlot p;
+    p.title = std::move(title);
+    p.xLabel = "% gait cycle";
+    p.yLabel = std::move(yLabel);
+    return p;
+  };
   // Ground reaction forces, body weights.
   {
     std::vector<svg::LinePlot> panels;
     const char* axes[] = {"fore-aft (x)", "vertical (y)", "lateral (z)"};
     for (int a = 0; a < 3; ++a) {
-      svg::LinePlot p;
-      p.title = std::string("ground reaction force, ") + axes[a];
-      p.xLabel = "% gait cycle";
-      p.yLabel = "body weights";
+      svg::LinePlot p = overCycle(std::string("ground reaction force, ") + axes[a], "body weights");
       p.series.push_back({"right", pc, s.sideGroundReactions.values.col(a) / weight, "", false});
       p.series.push_back({"left", pc, s.sideGroundReactions.values.col(7 + a) / weight, "", true});
       panels.push_back(p);
@@ -99,10 +105,7 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
       const Coordinate& c = model.coordinate(j);
       if (text::endsWith(c.name, "_l")) continue;
       const bool rot = c.kind == AxisKind::Rotation;
-      svg::LinePlot p;
-      p.title = c.name;
-      p.xLabel = "% gait cycle";
-      p.yLabel = rot ? "degrees" : "m";
+      svg::LinePlot p = overCycle(c.name, rot ? "degrees" : "m");
       p.legend = false;
       p.series.push_back({c.name, pc, s.coordinates.values.col(j) * (rot ? 57.29577951308232 : 1.0), "", false});
       panels.push_back(p);
@@ -112,10 +115,7 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
   // Axial coordinates (unsided, not the floating base: neck, back, tail) in
   // one plot, degrees.
   {
-    svg::LinePlot p;
-    p.title = model.name() + " axial joint angles";
-    p.xLabel = "% gait cycle";
-    p.yLabel = "degrees";
+    svg::LinePlot p = overCycle(model.name() + " axial joint angles", "degrees");
     for (int j = 0; j < model.numCoordinates(); ++j) {
       const Coordinate& c = model.coordinate(j);
       if (c.floatingBase || c.mirror != j || c.kind != AxisKind::Rotation) continue;
@@ -144,10 +144,8 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
     Eigen::VectorXd pe = mass * g * c.col(1);
     ke.array() -= ke.minCoeff();
     pe.array() -= pe.minCoeff();
-    svg::LinePlot p;
-    p.title = "COM energy (percent congruity " + std::to_string(static_cast<int>(std::round(s.metrics.percentCongruity))) + " %)";
-    p.xLabel = "% gait cycle";
-    p.yLabel = "J (above minimum)";
+    const int congruity = static_cast<int>(std::round(s.metrics.percentCongruity));
+    svg::LinePlot p = overCycle("COM energy (percent congruity " + std::to_string(congruity) + " %)", "J (above minimum)");
     p.series.push_back({"kinetic", pc, ke, "", false});
     p.series.push_back({"potential", pc, pe, "", true});
     writeFileAtomically(folder + "/com_energy.svg", svg::renderLinePlots({p}, 1, 640, 360));
@@ -157,10 +155,7 @@ void writePlots(const GaitSolution& s, const GaitProblem& problem, const std::st
     std::vector<svg::LinePlot> panels;
     const char* axes[] = {"x (roll)", "y (yaw)", "z (pitch)"};
     for (int a = 0; a < 3; ++a) {
-      svg::LinePlot p;
-      p.title = std::string("angular momentum about COM, ") + axes[a];
-      p.xLabel = "% gait cycle";
-      p.yLabel = "kg m^2/s";
+      svg::LinePlot p = overCycle(std::string("angular momentum about COM, ") + axes[a], "kg m^2/s");
       p.legend = false;
       p.series.push_back({"total", pc, s.angularMomentum.values.col(a), "", false});
       panels.push_back(p);

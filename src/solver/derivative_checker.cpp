@@ -36,6 +36,14 @@ void printEntries(std::ostringstream& ss, const std::string& heading, const std:
   for (const auto& e : entries) ss << "    " << entryLine(e) << "\n";
 }
 
+// Names the worst entry's row (left as it is where none was found) and
+// column (a column group's entries cannot be told apart: "not isolated").
+void nameWorst(const numdiff::JacobianComparison& worst, const std::function<std::string(int)>& rowName,
+               const Nlp& nlp, std::string& row, std::string& col) {
+  if (worst.worstRow >= 0) row = rowName(static_cast<int>(worst.worstRow));
+  col = worst.worstCol >= 0 ? nlp.variableName(static_cast<int>(worst.worstCol)) : "(column not isolated)";
+}
+
 // Fills `errors` with the declared entries (those `listed`) erring by more
 // than the tolerance and `undeclared` with the nonzeros outside the pattern,
 // each worst first, capped and named; returns the number of undeclared ones.
@@ -119,9 +127,8 @@ DerivativeCheckReport checkDerivatives(Nlp& nlp, const Eigen::VectorXd& z, const
     report.jacobian = check.worst;
     report.columnGroups = check.groups;
     report.constraintEvaluations = check.evaluations;
-    if (check.worst.worstRow >= 0) report.jacobianRowName = nlp.constraintName(static_cast<int>(check.worst.worstRow));
-    report.jacobianColName =
-        check.worst.worstCol >= 0 ? nlp.variableName(static_cast<int>(check.worst.worstCol)) : "(column not isolated)";
+    nameWorst(check.worst, [&](int r) { return nlp.constraintName(r); }, nlp, report.jacobianRowName,
+              report.jacobianColName);
     report.undeclaredCount = listEntries(
         pattern, analytic, check, options, [](std::size_t) { return true; }, [&](int r) { return nlp.constraintName(r); },
         nlp, report.jacobianErrors, report.undeclared);
@@ -223,9 +230,7 @@ HessianCheckReport checkHessian(Nlp& nlp, const Eigen::VectorXd& z, double objec
   report.nonzeros = static_cast<int>(hr.size());
   report.columnGroups = check.groups;
   report.gradientEvaluations = check.evaluations;
-  if (check.worst.worstRow >= 0) report.worstRowName = nlp.variableName(static_cast<int>(check.worst.worstRow));
-  report.worstColName =
-      check.worst.worstCol >= 0 ? nlp.variableName(static_cast<int>(check.worst.worstCol)) : "(column not isolated)";
+  nameWorst(check.worst, [&](int r) { return nlp.variableName(r); }, nlp, report.worstRowName, report.worstColName);
   // Each off-diagonal entry is listed once, from the lower triangle.
   report.undeclaredCount = listEntries(
       pattern, analytic, check, options, [&](std::size_t k) { return pattern.rows[k] >= pattern.cols[k]; },

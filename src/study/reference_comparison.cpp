@@ -408,7 +408,9 @@ ReferenceComparison compareWithReference(const std::string& resultFolder, const 
   const TimeSeriesTable predicted = readStorageFile(coordinatesFile);
   const std::string grfFile = (folder / "ground_reactions.mot").string();
   std::error_code ec;
-  const TimeSeriesTable predictedGrf = fs::is_regular_file(grfFile, ec) ? readStorageFile(grfFile) : TimeSeriesTable{};
+  // Its centres of pressure are undefined where a foot is unloaded; only the forces are compared.
+  const TimeSeriesTable predictedGrf =
+      fs::is_regular_file(grfFile, ec) ? readStorageFile(grfFile, UndefinedValues::Allowed) : TimeSeriesTable{};
   const TimeSeriesTable reference = readStorageFile(referenceFile);
   const TimeSeriesTable referenceGrf =
       options.groundReactionsFile.empty() ? TimeSeriesTable{} : readStorageFile(options.groundReactionsFile);

@@ -74,8 +74,11 @@ TEST_F(WarmStartGuess, FullCycleTablesHaveNoRepeatedLastRow) {
   const double T = solution_->halfCycleDuration;
   EXPECT_NEAR(q.time[q.numRows() - 1], 2 * T, 1e-9);
   for (int r = 1; r < q.numRows(); ++r) EXPECT_GT(q.time[r], q.time[r - 1]) << "row " << r;
-  for (const char* f : {"speeds.sto", "muscles.sto", "ground_reactions.mot", "center_of_mass.sto"})
+  for (const char* f : {"speeds.sto", "muscles.sto", "center_of_mass.sto"})
     EXPECT_NO_THROW(predgait::readStorageFile((resultFolder() / f).string())) << f;
+  // An unloaded foot's centre of pressure is undefined (nan).
+  EXPECT_NO_THROW(predgait::readStorageFile((resultFolder() / "ground_reactions.mot").string(),
+                                            predgait::UndefinedValues::Allowed));
 }
 
 // coordinates.mot (degrees, full cycle, no speeds or controls) as a guess:
