@@ -91,11 +91,17 @@ GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log) {
   options.intervals = study.meshIntervals;
   options.threads = study.threads;
   transcription_ = std::make_unique<ocp::Transcription>(*problem_, options);
-  if (study.initialGuess.empty()) {
-    transcription_->setInitialGuess(problem_->coldStart());
+  std::ostringstream quiet;
+  const ocp::Trajectory guess =
+      study.initialGuess.empty()
+          ? problem_->coldStart()
+          : readGaitGuess(study.initialGuess, *problem_, log ? *log : quiet, study.guessMayHaveExtraColumns);
+  if (study.guessPerturbation.active()) {
+    if (log)
+      *log << "predgait: initial guess perturbed: amplitude " << study.guessPerturbation.amplitude << ", seed "
+           << study.guessPerturbation.seed << "\n";
+    transcription_->setInitialGuess(ocp::perturbedGuess(*problem_, guess, study.guessPerturbation));
   } else {
-    std::ostringstream quiet;
-    ocp::Trajectory guess = readGaitGuess(study.initialGuess, *problem_, log ? *log : quiet, study.guessMayHaveExtraColumns);
     transcription_->setInitialGuess(guess);
   }
 }

@@ -123,6 +123,8 @@ const ValueRange kThreads = ValueRange::between(0, ThreadPool::kMaxThreads, "thr
 const ValueRange kRestarts = ValueRange::between(0, 100, "restarts of a solve Ipopt gave up on");
 const ValueRange kStallIterations = ValueRange::between(0, 1000000, "iterations of a stall (0: never)");
 const ValueRange kStallChange = ValueRange::between(0, 1, "a relative objective change");
+const ValueRange kNoiseAmplitude = ValueRange::between(0, 1, "a fraction of each variable's width");
+const ValueRange kNoiseSeed = ValueRange::between(0, std::numeric_limits<int>::max(), "a seed (0: unperturbed)");
 const ValueRange kProgress =
     ValueRange::between(0, std::numeric_limits<int>::max(), "iterations between progress lines");
 const ValueRange kSamples = ValueRange::between(1, 1000000, "samples per MTU");
@@ -142,7 +144,7 @@ GaitRun readProblem(const JsonValue& j, const std::string& folder) {
   j.requireObject();
   j.allowOnly({"model", "speed", "forward_coordinate", "mesh", "muscle_model", "simple_muscle", "objective",
                "path_constraints", "coordinate_bounds", "speed_bounds", "acceleration_bounds", "bounds",
-               "half_cycle_duration", "initial_guess", "initial_guess_columns", "warm_start", "restarts",
+               "half_cycle_duration", "initial_guess", "initial_guess_columns", "initial_guess_noise", "warm_start", "restarts",
                "restart_on_stall", "threads", "progress_interval", "ipopt", "geometry", "model_variant",
                "model_edits", "hip_height", "left_right_differences"});
   GaitRun s;
@@ -227,6 +229,12 @@ GaitRun readProblem(const JsonValue& j, const std::string& folder) {
     std::error_code ec;
     if (!fs::is_regular_file(s.initialGuess, ec)) j.fail("initial_guess", "cannot read the guess file " + s.initialGuess);
   }
+  const JsonValue noise = j.object("initial_guess_noise");
+  noise.allowOnly({"amplitude", "seed"});
+  s.guessPerturbation.amplitude = noise.number("amplitude", 0.0, kNoiseAmplitude);
+  s.guessPerturbation.seed = static_cast<std::uint32_t>(noise.wholeNumber("seed", 0, kNoiseSeed));
+  if (s.guessPerturbation.active() && s.warmStartMultipliers)
+    j.fail("initial_guess_noise", "cannot be combined with \"warm_start\": \"multipliers\" (the multipliers are the unperturbed point's)");
   s.restarts = j.wholeNumber("restarts", s.restarts, kRestarts);
   const JsonValue stall = j.object("restart_on_stall");
   stall.allowOnly({"iterations", "relative_change"});

@@ -74,7 +74,33 @@ INSTANTIATE_TEST_SUITE_P(
         BadNumber{"zero_samples", ", \"geometry\": {\"samples\": 0}", "geometry.samples", "at least 1"},
         BadNumber{"fractional_intervals", ", \"mesh\": {\"intervals\": 4.5}", "mesh.intervals", "whole number"},
         BadNumber{"text_number", ", \"threads\": \"4\"", "threads", "whole number"},
-        BadNumber{"negative_progress", ", \"progress_interval\": -1", "progress_interval", "at least 0"}));
+        BadNumber{"negative_progress", ", \"progress_interval\": -1", "progress_interval", "at least 0"},
+        BadNumber{"noise_above_one", ", \"initial_guess_noise\": {\"amplitude\": 2, \"seed\": 1}",
+                  "initial_guess_noise.amplitude", "at most 1"},
+        BadNumber{"negative_seed", ", \"initial_guess_noise\": {\"amplitude\": 0.1, \"seed\": -1}",
+                  "initial_guess_noise.seed", "at least 0"},
+        BadNumber{"noise_typo", ", \"initial_guess_noise\": {\"amplitdue\": 0.1}", "initial_guess_noise.amplitdue",
+                  "unknown key"}));
+
+// A perturbed guess is a point of its own: the multipliers of the solve
+// that wrote the guess belong to the unperturbed one.
+TEST(ProblemFileNumbers, GuessNoiseIsReadAndRefusedWithMultipliers) {
+  const fs::path p = writeProblem("noise", ", \"initial_guess_noise\": {\"amplitude\": 0.05, \"seed\": 3}");
+  const predgait::run::GaitRun s = predgait::run::readProblemFile(p.string());
+  EXPECT_EQ(s.guessPerturbation.amplitude, 0.05);
+  EXPECT_EQ(s.guessPerturbation.seed, 3u);
+  EXPECT_TRUE(s.guessPerturbation.active());
+  const fs::path q = writeProblem("noise_multipliers",
+                                  ", \"warm_start\": \"multipliers\", \"initial_guess_noise\": {\"amplitude\": 0.05, \"seed\": 3}");
+  try {
+    predgait::run::readProblemFile(q.string());
+    ADD_FAILURE() << "noise with multipliers accepted";
+  } catch (const predgait::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the multipliers are the unperturbed point's"), std::string::npos) << e.what();
+  }
+  fs::remove(p);
+  fs::remove(q);
+}
 
 // The limits do not refuse what is valid.
 TEST(ProblemFileNumbers, ValidValuesPass) {

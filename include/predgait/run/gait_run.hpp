@@ -14,6 +14,7 @@
 #include "predgait/run/results_folder.hpp"
 #include "predgait/geometry/muscle_geometry.hpp"
 #include "predgait/model/model_edits.hpp"
+#include "predgait/ocp/guess_perturbation.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
 
@@ -49,6 +50,10 @@ struct GaitRun {
   /// state or control of this model are left out with a warning (a warm
   /// start from a variant with more muscles or motors), instead of refused.
   bool guessMayHaveExtraColumns = false;
+  /// "initial_guess_noise": the guess (cold start or file) perturbed so
+  /// before the first solve (ocp/guess_perturbation.hpp); a multi-start is a
+  /// study over its seed (docs/studies.md).
+  ocp::GuessPerturbation guessPerturbation;
   /// "warm_start": "multipliers": the solve also starts from the
   /// multipliers in the solver_state.bin beside `initialGuess` (an earlier
   /// solve's results folder), where that file exists and its NLP has this
