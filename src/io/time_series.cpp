@@ -46,6 +46,17 @@ void writeStorageFile(const std::string& path, const TimeSeriesTable& t) {
   writeFileAtomically(path, os.str());
 }
 
+std::optional<OpenSimCoordinateLabel> openSimCoordinateLabel(const std::string& label) {
+  // /jointset/JOINT/COORDINATE/(value|speed): four segments after the first slash.
+  if (label.rfind("/jointset/", 0) != 0) return std::nullopt;
+  const size_t last = label.rfind('/');
+  const std::string quantity = label.substr(last + 1);
+  if (quantity != "value" && quantity != "speed") return std::nullopt;
+  const size_t before = label.rfind('/', last - 1);
+  if (before == std::string::npos || before < std::string("/jointset").size() || before + 1 >= last) return std::nullopt;
+  return OpenSimCoordinateLabel{label.substr(before + 1, last - before - 1), quantity == "speed"};
+}
+
 void writeCsvFile(const std::string& path, const TimeSeriesTable& t) {
   checkShape(t, path);
   std::ostringstream os;

@@ -329,6 +329,34 @@ ocp::Trajectory readHalfCycle(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// A guess of coordinates without speeds (a reference motion, coordinates.mot)
+// gets each missing speed from its coordinate: central differences inside,
+// one-sided at the ends.
+void derivedSpeeds(TimeSeriesTable& t, const Model& model, std::ostream& log, const std::string& path) {
+  int derived = 0;
+  const Eigen::Index n = t.numRows();
+  for (const Coordinate& c : model.coordinates()) {
+    const int q = t.column(c.name);
+    if (q < 0 || t.column(c.name + "_speed") >= 0) continue;
+    Eigen::VectorXd v(n);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const Eigen::Index a = r == 0 ? 0 : r - 1, b = r == n - 1 ? n - 1 : r + 1;
+      v[r] = (t.values(b, q) - t.values(a, q)) / (t.time[b] - t.time[a]);
+    }
+    t.columns.push_back(c.name + "_speed");
+    t.values.conservativeResize(Eigen::NoChange, t.values.cols() + 1);
+    t.values.col(t.values.cols() - 1) = v;
+    ++derived;
+  }
+  if (derived > 0)
+    log << "predgait: the guess " << path << " has no speeds of " << derived
+        << " coordinate(s): derived from its coordinates (central differences)\n";
+}
+
+}  // namespace
+
 ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log,
                               bool extraColumnsAllowed) {
   TimeSeriesTable t = readStorageFile(path);
@@ -344,6 +372,10 @@ ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& proble
     t.values = t.values.topRows(rows).eval();
   }
   if (t.numRows() < 2) throw InputError({path, 0}, "guess", "needs at least two rows");
+  // OpenSim's and Moco's state paths name predgait's states.
+  for (std::string& label : t.columns)
+    if (const std::optional<OpenSimCoordinateLabel> c = openSimCoordinateLabel(label))
+      label = c->coordinate + (c->speed ? "_speed" : "");
   const Model& model = problem.model();
   if (t.inDegrees) {
     constexpr double kRadiansPerDegree = 0.017453292519943295;
@@ -355,6 +387,7 @@ ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& proble
       }
     }
   }
+  derivedSpeeds(t, model, log, path);
   const std::vector<std::string>& states = problem.stateNames();
   const std::vector<std::string>& controls = problem.controlNames();
   ocp::Trajectory out;

@@ -32,16 +32,13 @@ constexpr double kStanceThresholdBodyWeights = 0.01;
 const char* const kGrfSides[] = {"r", "l"};
 const char* const kGrfAxes[] = {"x", "y", "z"};
 
-// A reference column's coordinate name: OpenSim's state paths
-// (/jointset/hip_r/hip_flexion_r/value) name it by the segment before
-// "/value"; any other path (.../speed, muscle/activation) names no coordinate.
+// A reference column's coordinate name: a plain name, or OpenSim's state
+// path of a coordinate's value (/jointset/hip_r/hip_flexion_r/value); any
+// other path (.../speed, muscle/activation) names no coordinate.
 std::string coordinateNameOf(const std::string& column) {
   if (column.find('/') == std::string::npos) return column;
-  const std::string suffix = "/value";
-  if (column.size() <= suffix.size() || column.compare(column.size() - suffix.size(), suffix.size(), suffix) != 0)
-    return "";
-  const std::string path = column.substr(0, column.size() - suffix.size());
-  return path.substr(path.rfind('/') + 1);
+  const std::optional<OpenSimCoordinateLabel> label = openSimCoordinateLabel(column);
+  return label && !label->speed ? label->coordinate : "";
 }
 
 // Values at time t by linear interpolation of (time, column); t within the

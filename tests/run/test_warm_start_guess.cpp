@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <sstream>
 #include <unistd.h>
 
@@ -82,7 +83,8 @@ TEST_F(WarmStartGuess, FullCycleTablesHaveNoRepeatedLastRow) {
 }
 
 // coordinates.mot (degrees, full cycle, no speeds or controls) as a guess:
-// its first half, in radians, with the missing states named.
+// its first half, in radians, the speeds derived from the coordinates, the
+// other missing states named.
 TEST_F(WarmStartGuess, OwnCoordinatesMotReadsAsAGuessInRadians) {
   std::ostringstream log;
   const predgait::ocp::Trajectory g =
@@ -91,14 +93,23 @@ TEST_F(WarmStartGuess, OwnCoordinatesMotReadsAsAGuessInRadians) {
   ASSERT_EQ(g.numNodes(), half.numNodes());
   EXPECT_NEAR(g.finalTime(), half.finalTime(), 1e-9);
   const auto& names = setup_->problem().stateNames();
+  int speeds = 0;
   for (size_t c = 0; c < g.stateNames.size(); ++c) {
     const int i = static_cast<int>(std::find(names.begin(), names.end(), g.stateNames[c]) - names.begin());
+    ASSERT_LT(i, static_cast<int>(names.size())) << g.stateNames[c];
+    if (g.stateNames[c].size() > 6 && g.stateNames[c].compare(g.stateNames[c].size() - 6, 6, "_speed") == 0) {
+      // Differences of the coordinates (this short solve's speeds are not
+      // yet its coordinates' rates: DerivedSpeedsAreTheCoordinatesRates).
+      ++speeds;
+      EXPECT_TRUE(g.states.col(static_cast<Eigen::Index>(c)).allFinite()) << g.stateNames[c];
+      continue;
+    }
     for (int n = 0; n < g.numNodes(); ++n)
       EXPECT_NEAR(g.states(n, c), half.states(n, i), 1e-7 * (1 + std::abs(half.states(n, i)))) << g.stateNames[c];
   }
-  EXPECT_NE(log.str().find("lacks"), std::string::npos) << log.str();
-  const std::string speed = setup_->problem().model().coordinate(0).name + "_speed";
-  EXPECT_NE(log.str().find(speed), std::string::npos) << "each missing state is named: " << log.str();
+  EXPECT_EQ(speeds, setup_->problem().model().numCoordinates());
+  EXPECT_NE(log.str().find("derived from its coordinates"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("lacks"), std::string::npos) << "the muscle states are missing: " << log.str();
 }
 
 TEST_F(WarmStartGuess, OwnHalfCycleMatchesSilently) {
@@ -144,4 +155,39 @@ TEST_F(WarmStartGuess, InDegreesIsHonoured) {
   ASSERT_EQ(a.states.cols(), b.states.cols());
   EXPECT_LT((a.states - b.states).cwiseAbs().maxCoeff(), 1e-7);
   fs::remove(deg);
+}
+
+// A guess of coordinates alone, named by OpenSim's state paths as Moco
+// writes them (a peer's solution): the paths name the coordinates, and each
+// speed is its coordinate's rate (central differences: second order inside,
+// first order at the ends).
+TEST_F(WarmStartGuess, DerivedSpeedsAreTheCoordinatesRates) {
+  const predgait::Model& model = setup_->problem().model();
+  const fs::path file = resultFolder().parent_path() / ("opensim_paths_" + std::to_string(::getpid()) + ".sto");
+  predgait::TimeSeriesTable t;
+  t.name = "reference";
+  const int rows = 41;
+  const double T = 0.5, pi = 3.14159265358979323846;
+  t.time = Eigen::VectorXd::LinSpaced(rows, 0.0, T);
+  t.values.resize(rows, model.numCoordinates());
+  for (int j = 0; j < model.numCoordinates(); ++j) {
+    t.columns.push_back("/jointset/joint_" + std::to_string(j) + "/" + model.coordinate(j).name + "/value");
+    t.values.col(j) = (0.1 * (j + 1) * (2 * pi * t.time.array() / T).sin()).matrix();
+  }
+  predgait::writeStorageFile(file.string(), t);
+  std::ostringstream log;
+  const predgait::ocp::Trajectory g = run::readGaitGuess(file.string(), setup_->problem(), log);
+  fs::remove(file);
+  EXPECT_NE(log.str().find("derived from its coordinates"), std::string::npos) << log.str();
+  for (int j = 0; j < model.numCoordinates(); ++j) {
+    const std::string name = model.coordinate(j).name + "_speed";
+    const auto at = std::find(g.stateNames.begin(), g.stateNames.end(), name);
+    ASSERT_NE(at, g.stateNames.end()) << name;
+    const Eigen::Index c = at - g.stateNames.begin();
+    const double peak = 0.1 * (j + 1) * 2 * pi / T;
+    for (int n = 0; n < rows; ++n) {
+      const double exact = peak * std::cos(2 * pi * t.time[n] / T);
+      EXPECT_NEAR(g.states(n, c), exact, (n == 0 || n == rows - 1 ? 0.1 : 0.01) * peak) << name << " row " << n;
+    }
+  }
 }

@@ -2,6 +2,7 @@
 // Time series tables' files: OpenSim storage (.sto/.mot, readable by
 // OpenSim's tools and plotter) and CSV. Every writer is atomic (a temporary
 // file renamed into place), so a crash never leaves half a file.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,17 @@ enum class UndefinedValues { Refused, Allowed };
 /// throws InputError naming the file and line on malformed content: a
 /// value that is not a finite number (but "nan" where `undefined` allows).
 TimeSeriesTable readStorageFile(const std::string& path, UndefinedValues undefined = UndefinedValues::Refused);
+
+/// A column label that is an OpenSim coordinate state path, as Moco and
+/// OpenSim's tools write them: "/jointset/hip_r/hip_flexion_r/value" is
+/// coordinate hip_flexion_r's value, ".../speed" its speed.
+struct OpenSimCoordinateLabel {
+  std::string coordinate;
+  bool speed = false;
+};
+/// The label's coordinate and quantity; empty for any other label (plain
+/// names, muscle and actuator paths).
+std::optional<OpenSimCoordinateLabel> openSimCoordinateLabel(const std::string& label);
 
 /// CSV with a header row "time,label1,...".
 void writeCsvFile(const std::string& path, const TimeSeriesTable& table);
