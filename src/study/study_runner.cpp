@@ -23,6 +23,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/file_lock.hpp"
 #include "predgait/run/results_folder.hpp"
+#include "predgait/study/study_kind.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -264,7 +265,7 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
     const int width = 30, filled = total > 0 ? width * finished / total : 0;
     log << "\r\x1b[K[" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
         << "] " << finished << "/" << total
-        << (total > finished && (study.kind == StudyKind::Ladder || study.kind == StudyKind::Bisection) ? " at most" : "")
+        << (total > finished && !study.kind->runCountExact() ? " at most" : "")
         << ", " << running.size()
         << " running, " << clock(elapsed) << " elapsed";
     if (solved > 0 && total > finished)
@@ -294,7 +295,7 @@ int runStudy(const Study& study, const std::string& dir, const StudyRunnerOption
       // A run warm-started from another chain's run waits for it; a source
       // that ended without converging leaves it the problem's own guess.
       bool coldFallback = false;
-      if (!st.next->warmStartFrom.empty() && study.kind == StudyKind::Runs) {
+      if (!st.next->warmStartFrom.empty() && study.kind->warmStartsAcrossChains()) {
         // (The source is listed earlier, so its chain starts first: no deadlock.)
         const std::optional<StudyOutcome> source = settledOutcome(chains, st.next->warmStartFrom);
         if (!source) continue;

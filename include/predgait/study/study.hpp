@@ -13,6 +13,7 @@
 // how it resumes, and how a Slurm array task or --collect finds its place.
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,40 +56,17 @@ struct StudyOutcome {
   bool converged() const { return state == State::Converged; }
 };
 
-/// A stop rule of a ladder: stop once a converged run's summary metric
-/// compares so (`op` one of > >= < <=) with `value`.
-struct StudyStopRule {
-  std::string metric, op;
-  double value = 0.0;
-  bool trips(double x) const;
-};
-
-enum class StudyKind { Runs, Grid, Ladder, Bisection };
+class StudyKind;  // study_kind.hpp
 
 struct Study {
   std::string file;         ///< the study file (for messages)
   std::string problem;      ///< the base problem's JSON, paths absolute
   std::vector<StudySetting> common;  ///< "set": settings of every run
-  StudyKind kind = StudyKind::Runs;
-  std::vector<StudyRun> runs;        ///< Runs and Grid: every run
-  std::vector<std::string> sweptKeys;  ///< the keys that vary (table columns)
-
-  struct Ladder {
-    std::string key;
-    double start = 0.0, step = 0.0;
-    double until = std::numeric_limits<double>::infinity();
-    int maxRuns = 100;
-    std::vector<StudyStopRule> stopIf;
-  } ladder;
-
-  struct Bisection {
-    std::string overKey;                 ///< the key whose values are searched one by one
-    std::vector<std::string> overValues;  ///< JSON texts
-    std::string key;                     ///< the key searched
-    double lower = 0.0, upper = 0.0, resolution = 0.0;
-    bool smallest = true;  ///< the smallest converging value (else the largest)
-    int steps() const;     ///< grid points above lower: ceil((upper - lower) / resolution)
-  } bisection;
+  /// The kind, with its parameters as read (study_kind.hpp; the kinds'
+  /// own headers under study/kinds/).
+  std::shared_ptr<const StudyKind> kind;
+  std::vector<StudyRun> runs;        ///< every run known in advance (runs, grid: all)
+  std::vector<std::string> sweptKeys;  ///< the keys that vary (table columns), sorted
 
   /// "report": the comparison of the finished runs written into DIR when the
   /// study ends (and by --collect); docs/analysis.md.
