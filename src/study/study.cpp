@@ -129,6 +129,12 @@ Study readStudyFile(const std::string& path) {
   return readStudyText(readInputFile(path, "study file"), path, fs::path(path).parent_path().string());
 }
 
+StudyChainState StudyKind::next(const Study& study, int chain, const std::vector<StudyStep>& history) const {
+  StudyChainState st;
+  if (history.empty()) st.next = study.runs[static_cast<size_t>(chain)];
+  return st;
+}
+
 StudyChainState chainState(const Study& s, int chain, const std::vector<StudyStep>& history) {
   // A run that did not finish (interrupted, failed) ends the chain for now:
   // the next attempt reruns it.

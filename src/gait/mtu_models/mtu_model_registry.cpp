@@ -2,9 +2,9 @@
 // below (its class under gait/mtu_models/); a program's or a test's own
 // model is added with registerMtuModel before a problem names it.
 #include <algorithm>
-#include <mutex>
 
 #include "predgait/core/error.hpp"
+#include "predgait/core/name_registry.hpp"
 #include "predgait/gait/mtu_models/hill_mtu_model.hpp"
 #include "predgait/gait/mtu_models/simple_mtu_model.hpp"
 
@@ -12,44 +12,23 @@ namespace predgait::gait {
 
 namespace {
 
-struct Registry {
-  std::mutex mutex;
-  std::vector<MtuModelType> types = {
+NameRegistry<MtuModelType>& registry() {
+  static NameRegistry<MtuModelType> r({
       mtuModelType<HillMtuModel>(),
       mtuModelType<SimpleMtuModel>(),
-  };
-};
-Registry& registry() {
-  static Registry r;
+  });
   return r;
-}
-
-const MtuModelType* find(const Registry& r, const std::string& name) {
-  for (const MtuModelType& t : r.types)
-    if (t.name == name) return &t;
-  return nullptr;
 }
 
 }  // namespace
 
 void registerMtuModel(const MtuModelType& type) {
   if (type.name.empty() || !type.make) throw Error("registerMtuModel: an MTU model needs a name and a factory");
-  Registry& r = registry();
-  const std::lock_guard<std::mutex> lock(r.mutex);
-  if (const MtuModelType* known = find(r, type.name)) {
-    if (known->make == type.make) return;
+  if (!registry().add(type))
     throw Error("registerMtuModel: another MTU model is registered as \"" + type.name + "\"");
-  }
-  r.types.push_back(type);
 }
 
-std::vector<std::string> mtuModelNames() {
-  Registry& r = registry();
-  const std::lock_guard<std::mutex> lock(r.mutex);
-  std::vector<std::string> out;
-  for (const MtuModelType& t : r.types) out.push_back(t.name);
-  return out;
-}
+std::vector<std::string> mtuModelNames() { return registry().names(); }
 
 std::string mtuModelChoices(const std::string& quote) {
   const std::vector<std::string> names = mtuModelNames();
@@ -66,12 +45,7 @@ bool isMtuModel(const std::string& name) {
 
 std::shared_ptr<const MtuModel> makeMtuModel(const MtuModelSetup& setup) {
   const std::string& name = setup.settings.model;
-  MtuModelFactory make = nullptr;
-  {
-    Registry& r = registry();
-    const std::lock_guard<std::mutex> lock(r.mutex);
-    if (const MtuModelType* t = find(r, name)) make = t->make;
-  }
+  const MtuModelFactory make = registry().find(name);
   if (!make) throw Error("gait problem: unknown MTU model \"" + name + "\" (the models: " + mtuModelChoices("\"") + ")");
   std::shared_ptr<const MtuModel> model = make(setup);
   if (!model || model->name() != name)
