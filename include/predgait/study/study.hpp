@@ -9,8 +9,9 @@
 // A study is a set of independent chains of runs. Runs and grids: one
 // chain per run. A ladder: one chain. A bisection: one chain per value.
 // Within a chain each run is chosen from the outcomes of the runs before it
-// (nextRun), so a study is replayed from the finished runs on disk: that is
-// how it resumes, and how a Slurm array task or --collect finds its place.
+// (chainState, which asks the study's kind: study_kind.hpp), so a study is
+// replayed from the finished runs on disk: that is how it resumes, and how
+// a Slurm array task or --collect finds its place.
 #include <limits>
 #include <map>
 #include <memory>
