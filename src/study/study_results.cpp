@@ -126,6 +126,7 @@ std::string writeStudyResults(const Study& study, const std::string& dir,
     if (!panels.empty())
       writeFileAtomically(dir + "/plot.svg", svg::renderLinePlots(panels, 1, 520, 260, study.file));
   }
+  said << study.kind->writeFiles(study, dir, chains);
   return said.str();
 }
 

@@ -10,7 +10,8 @@
 //            the runs known in advance, the keys that vary
 //  chains    how many, and an upper bound of each one's runs
 //  next      a chain's next run from its finished runs, or its answer
-//  results   the answer in results.json (and the line said), plot.svg
+//  results   the answer in results.json (and the line said), plot.svg,
+//            files of its own (starts.json)
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -67,6 +68,12 @@ public:
   virtual nlohmann::json answer(const Study& /*study*/, const std::vector<std::vector<StudyStep>>& /*chains*/,
                                 std::ostream& /*said*/) const {
     return nullptr;
+  }
+  /// Files of the kind's own, written into the study folder `dir` after
+  /// results.json (each atomically); returns what to say of them ("": nothing).
+  virtual std::string writeFiles(const Study& /*study*/, const std::string& /*dir*/,
+                                 const std::vector<std::vector<StudyStep>>& /*chains*/) const {
+    return "";
   }
   /// The panels of plot.svg, given the answer (none: no plot.svg).
   virtual std::vector<svg::LinePlot> plot(const Study& /*study*/, const std::vector<std::vector<StudyStep>>& /*chains*/,

@@ -7,6 +7,7 @@
 #include "predgait/study/kinds/grid_study.hpp"
 #include "predgait/study/kinds/ladder_study.hpp"
 #include "predgait/study/kinds/runs_study.hpp"
+#include "predgait/study/kinds/starts_study.hpp"
 
 namespace predgait::study {
 
@@ -18,6 +19,7 @@ NameRegistry<StudyKindType>& registry() {
       studyKindType<GridStudy>(),
       studyKindType<LadderStudy>(),
       studyKindType<BisectionStudy>(),
+      studyKindType<StartsStudy>(),
   });
   return r;
 }
