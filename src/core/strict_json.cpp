@@ -257,10 +257,12 @@ std::string JsonValue::choice(const std::vector<std::string>& options) const {
   return s;
 }
 
-std::pair<double, double> JsonValue::bounds() const {
+std::pair<double, double> JsonValue::bounds(const ValueRange& range) const {
   if (!isArray() || value_->size() != 2 || !(*value_)[0].is_number() || !(*value_)[1].is_number())
     fail("must be [lower, upper]");
   const double lower = (*value_)[0].get<double>(), upper = (*value_)[1].get<double>();
+  for (const double x : {lower, upper})
+    if (!range.contains(x)) fail((x == lower ? "lower bound " : "upper bound ") + range.refusal(x));
   if (!(lower <= upper)) fail("lower bound above upper bound");
   return {lower, upper};
 }

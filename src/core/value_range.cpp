@@ -34,6 +34,18 @@ ValueRange ValueRange::between(double lower, double upper, std::string meaning) 
   return withMeaning(r, std::move(meaning));
 }
 
+ValueRange ValueRange::positiveUpTo(double upper, std::string meaning) {
+  ValueRange r = between(0.0, upper, std::move(meaning));
+  r.lowerIncluded = false;
+  return r;
+}
+
+ValueRange ValueRange::upTo(double upper, std::string meaning) {
+  ValueRange r;
+  r.upper = upper;
+  return withMeaning(r, std::move(meaning));
+}
+
 bool ValueRange::contains(double x) const {
   if (!std::isfinite(x)) return false;
   const bool aboveLower = lowerIncluded ? x >= lower : x > lower;

@@ -313,6 +313,12 @@ void GaitProblem::declareGoalsAndConstraints() {
     for (int col : goal->columns()) L.add(k, col);
     goals_.push_back(std::move(goal));
   }
+  // A zero objective "converges" to whatever gait the guess leads to.
+  if (std::none_of(goals_.begin(), goals_.end(), [](const auto& goal) { return goal->weight > 0.0; }))
+    throw Error("gait problem: the objective is identically zero (" +
+                std::string(goals_.empty() ? "none of its goals acts on anything in this model"
+                                           : "every goal that acts on this model has weight 0") +
+                "): the solution would be an arbitrary gait; give a goal a positive weight");
 }
 
 double GaitProblem::objectiveTerm(int k, double integral, double distance, double duration) const {

@@ -9,6 +9,7 @@
 
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/model/model.hpp"
+#include "predgait/model/physical_ranges.hpp"
 
 namespace predgait {
 
@@ -186,6 +187,10 @@ std::string partnerName(const T& item) {
   return item.mirror ? *item.mirror : mirroredName(item.name);
 }
 std::string partnerName(const LinkSpec& link) { return mirroredName(link.name); }
+
+// The model's elements in the edits' own words (their keys name them so).
+const ModelElementWords kEditWords{"link", "joint", "coordinate", "muscle", "wrap", "contact", "motor", "gravity",
+                                   "ground plane"};
 
 // Applies one edit; `fail` reports errors that name it.
 class EditApplier {
@@ -728,6 +733,10 @@ ModelEditResult applyModelEdits(ModelSpec& spec, const std::vector<ModelEdit>& e
   for (size_t i = 0; i < edits.size(); ++i) {
     EditApplier applier(spec, result, edits[i], static_cast<int>(i), removedBy);
     std::visit([&](const auto& e) { applier(e); }, edits[i].data);
+    // A scale or a new value can leave a number out of its physical range.
+    const std::vector<RangeProblem> outOfRange = physicalRangeProblems(spec);
+    if (!outOfRange.empty())
+      applier.fail(kEditWords.element(outOfRange.front()) + ": " + outOfRange.front().message);
     spec.appliedEdits.push_back({describeModelEdit(edits[i]), applier.changesGeometry});
   }
   const std::vector<std::string> problems = modelSpecProblems(spec);

@@ -79,6 +79,7 @@ void Parser::parseGravity(const XMLElement* e) {
     fail(e, "more than one <predgait:gravity> (first on line " + std::to_string(gravityAt_->GetLineNum()) + ")");
   gravityAt_ = e;
   spec_.gravity = requiredVector(e, "xyz");
+  spec_.gravityWhere = where(e);
 }
 
 void Parser::parseGroundPlane(const XMLElement* e) {

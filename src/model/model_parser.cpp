@@ -26,6 +26,7 @@
 #include "model_parse_context.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/model/physical_ranges.hpp"
 
 namespace predgait {
 namespace model_parse {
@@ -96,6 +97,10 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, std::vect
   return model;
 }
 
+// The elements of the format as its errors name them (physical ranges).
+const ModelElementWords kUrdfWords{"link", "joint", "coordinate", "predgait:muscle", "predgait:wrap",
+                                  "predgait:contact", "predgait:motor", "predgait:gravity", "predgait:ground_plane"};
+
 }  // namespace
 
 ModelSpec Parser::parse(const std::string& xml) {
@@ -145,6 +150,7 @@ ModelSpec Parser::parse(const std::string& xml) {
     else if (tag == "predgait:ignored") parseIgnored(e);
   }
   checkMirrors();
+  checkPhysicalRanges(spec_, kUrdfWords);
 
   checkWithUrdfdom(xml);
   return std::move(spec_);

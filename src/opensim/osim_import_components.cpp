@@ -264,7 +264,10 @@ void Importer::checkIgnoreListUsed() const {
 
 // ------------------------------------------------------------ model level
 void Importer::readModelProperties() {
-  if (const XMLElement* g = child(model_, "gravity")) spec_.gravity = vector3(g);
+  if (const XMLElement* g = child(model_, "gravity")) {
+    spec_.gravity = vector3(g);
+    spec_.gravityWhere = SourceLocation{file_, g->GetLineNum()};
+  }
   const std::string length = stringOf(model_, "length_units");
   if (!length.empty() && length != "meters" && length != "m")
     fail(child(model_, "length_units"), component(model_), "length_units " + inQuotes(length) + ": only meters are supported");

@@ -20,6 +20,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/xml_syntax_error.hpp"
+#include "predgait/model/physical_ranges.hpp"
 
 namespace predgait {
 
@@ -31,6 +32,10 @@ namespace {
 // (joints inside bodies, names instead of socket paths), read too.
 constexpr int kFirstSupportedVersion = 30000;
 constexpr int kFirstVersion4 = 40000;
+
+// OpenSim's words for the components, for the physical-range errors.
+const ModelElementWords kOsimWords{"Body", "Joint", "Coordinate", "Muscle", "WrapObject",
+                                   "Force", "Actuator", "gravity", "ContactHalfSpace"};
 
 }  // namespace
 
@@ -66,6 +71,7 @@ ModelSpec Importer::run(const std::string& xml) {
   for (const XMLElement* f : forces_) importForce(f);
   for (const XMLElement* c : constraints_) importConstraint(c);
   checkIgnoreListUsed();
+  checkPhysicalRanges(spec_, kOsimWords);
   return std::move(spec_);
 }
 

@@ -334,6 +334,62 @@ ocp::Trajectory readHalfCycle(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// Ipopt moves a guess inside the bounds without a word, which changes the
+// answer (issue 27): values outside are reported, and refused where they
+// lie further outside than kGuessOutsideFactor times the bounds' width (at
+// least 1 rad, m or unit of the variable: docs/problem-file.md, "guess").
+constexpr double kGuessOutsideFactor = 1.0;
+
+struct OutsideBounds {
+  int count = 0;
+  double excess = 0.0, value = 0.0, time = 0.0;
+  std::string name;
+  ocp::Bounds bounds;
+  bool refused = false;
+};
+
+void findOutside(OutsideBounds& found, const std::string& name, const ocp::Bounds& b, const Eigen::VectorXd& values,
+                 const Eigen::VectorXd& time) {
+  const double margin = kGuessOutsideFactor * std::max(b.upper - b.lower, 1.0);
+  for (Eigen::Index r = 0; r < values.size(); ++r) {
+    const double excess = std::max({b.lower - values[r], values[r] - b.upper, 0.0});
+    if (!(excess > 0.0)) continue;
+    ++found.count;
+    if (excess <= found.excess) continue;
+    found = {found.count, excess, values[r], time[r], name, b, excess > margin};
+  }
+}
+
+void checkGuessBounds(const ocp::Trajectory& guess, const GaitProblem& problem, const std::string& path,
+                      std::ostream& log) {
+  auto index = [](const std::vector<std::string>& names, const std::string& name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  OutsideBounds found;
+  for (size_t i = 0; i < guess.stateNames.size(); ++i)
+    findOutside(found, guess.stateNames[i], problem.stateBounds(index(problem.stateNames(), guess.stateNames[i])),
+                guess.states.col(static_cast<Eigen::Index>(i)), guess.time);
+  for (size_t j = 0; j < guess.controlNames.size(); ++j)
+    findOutside(found, guess.controlNames[j],
+                problem.controlBounds(index(problem.controlNames(), guess.controlNames[j])),
+                guess.controls.col(static_cast<Eigen::Index>(j)), guess.time);
+  if (found.count == 0) return;
+  const std::string what = std::to_string(found.count) + " value(s) outside the problem's bounds, the furthest " +
+                           found.name + " = " + text::shortNumber(found.value) + " at time " +
+                           text::shortNumber(found.time) + " s, " + text::shortNumber(found.excess) +
+                           " outside [" + text::shortNumber(found.bounds.lower) + ", " +
+                           text::shortNumber(found.bounds.upper) + "]";
+  if (found.refused)
+    throw InputError({path, 0}, "guess",
+                     "holds " + what + ": further outside than the bounds' width (at least 1), so it is no guess "
+                     "for this problem (a guess from another model or unit, or a damaged file?)");
+  log << "predgait: warning: the guess " << path << " holds " << what << "; the solver starts from them moved inside\n";
+}
+
+}  // namespace
+
 ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& problem, std::ostream& log,
                               bool extraColumnsAllowed) {
   TimeSeriesTable t = readStorageFile(path);
@@ -407,6 +463,7 @@ ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& proble
   out.controls.resize(t.numRows(), static_cast<Eigen::Index>(controlCols.size()));
   for (size_t i = 0; i < stateCols.size(); ++i) out.states.col(i) = t.values.col(stateCols[i]);
   for (size_t i = 0; i < controlCols.size(); ++i) out.controls.col(i) = t.values.col(controlCols[i]);
+  checkGuessBounds(out, problem, path, log);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <tuple>
 #include <limits>
 
 #include "predgait/core/atomic_file.hpp"
@@ -58,6 +59,8 @@ std::string resolve(const JsonValue& v, const std::string& folder, bool shipped)
 }
 
 // One goal's or constraint's entry of the problem file, for the goal catalog.
+const ValueRange kPointWeight = ValueRange::between(0, 1e12, "a point's weight");
+
 class JsonGoalFields final : public GoalFields {
 public:
   explicit JsonGoalFields(JsonValue entry) : e_(std::move(entry)) { e_.requireObject(); }
@@ -108,7 +111,7 @@ private:
       const std::vector<double> p = v["point"].numbers(3, "[x, y, z] in the link frame, m");
       bp.point.point = Eigen::Vector3d(p[0], p[1], p[2]);
     }
-    bp.weight = v.number("weight", bp.weight, ValueRange::notNegative());
+    bp.weight = v.number("weight", bp.weight, kPointWeight);
     return bp;
   }
   JsonValue e_;
@@ -117,7 +120,16 @@ private:
 // The documented ranges (docs/problem-file.md): values outside them would
 // be accepted and silently mean something else (a negative tolerance is
 // always met; 100000 threads exhaust the process).
-const ValueRange kSpeed = ValueRange::positive("the target speed (m/s)");
+// The physical caps: ten times anything an animal reaches (a cheetah's
+// 30 m/s, a joint's 100 rad/s), so that a typo (1e300) is named here and
+// does not end in an opaque solver failure after the results folder exists.
+const ValueRange kSpeed = ValueRange::positiveUpTo(100, "the target speed (m/s)");
+const ValueRange kCoordinateBound = ValueRange::between(-1e4, 1e4, "a coordinate bound (rad or m)");
+const ValueRange kSpeedBound = ValueRange::between(-1e4, 1e4, "a speed bound (rad/s or m/s)");
+const ValueRange kAccelerationBound = ValueRange::between(-1e6, 1e6, "an acceleration bound (rad/s^2 or m/s^2)");
+const ValueRange kDuration = ValueRange::positiveUpTo(100, "a half-cycle duration (s)");
+const ValueRange kBodyWeights = ValueRange::positiveUpTo(1000, "an F_max in body weights");
+const ValueRange kMuscleStiffness = ValueRange::between(0, 1e9, "a passive stiffness");
 const ValueRange kIntervals = ValueRange::between(2, 100000, "mesh intervals");
 const ValueRange kThreads = ValueRange::between(0, ThreadPool::kMaxThreads, "threads (0: one per core)");
 const ValueRange kRestarts = ValueRange::between(0, 100, "restarts of a solve Ipopt gave up on");
@@ -128,12 +140,12 @@ const ValueRange kProgress =
 const ValueRange kSamples = ValueRange::between(1, 1000000, "samples per MTU");
 const ValueRange kLengthTolerance = ValueRange::positive("a length RMSE threshold (m)");
 const ValueRange kMomentArmTolerance = ValueRange::positive("a moment-arm RMSE threshold (m)");
-const ValueRange kHipHeight = ValueRange::positive("the hip height (m)");
+const ValueRange kHipHeight = ValueRange::positiveUpTo(100, "the hip height (m)");
 
 // Per-coordinate [lower, upper] overrides: {"NAME": [lower, upper], ...}.
-void readCoordinateBounds(const JsonValue& object, std::map<std::string, ocp::Bounds>& out) {
+void readCoordinateBounds(const JsonValue& object, std::map<std::string, ocp::Bounds>& out, const ValueRange& range) {
   for (const std::string& name : object.keys()) {
-    const auto [lower, upper] = object[name].bounds();
+    const auto [lower, upper] = object[name].bounds(range);
     out[name] = ocp::Bounds(lower, upper);
   }
 }
@@ -179,28 +191,29 @@ GaitRun readProblem(const JsonValue& j, const std::string& folder) {
   p.muscles.model = j.choice("muscle_model", p.muscles.model, mtuModelNames());
   const JsonValue simple = j.object("simple_muscle");
   simple.allowOnly({"max_force_body_weights", "passive_stiffness"});
-  p.muscles.simpleMaxForceBodyWeights = simple.number("max_force_body_weights", p.muscles.simpleMaxForceBodyWeights);
-  p.muscles.simplePassiveStiffness = simple.number("passive_stiffness", p.muscles.simplePassiveStiffness);
+  p.muscles.simpleMaxForceBodyWeights =
+      simple.number("max_force_body_weights", p.muscles.simpleMaxForceBodyWeights, kBodyWeights);
+  p.muscles.simplePassiveStiffness = simple.number("passive_stiffness", p.muscles.simplePassiveStiffness, kMuscleStiffness);
 
-  readCoordinateBounds(j.object("coordinate_bounds"), p.coordinateBounds);
-  readCoordinateBounds(j.object("speed_bounds"), p.speedBounds);
-  readCoordinateBounds(j.object("acceleration_bounds"), p.accelerationBounds);
+  readCoordinateBounds(j.object("coordinate_bounds"), p.coordinateBounds, kCoordinateBound);
+  readCoordinateBounds(j.object("speed_bounds"), p.speedBounds, kSpeedBound);
+  readCoordinateBounds(j.object("acceleration_bounds"), p.accelerationBounds, kAccelerationBound);
   // "bounds": each key once, for allowOnly and reading (<= 0: derived).
-  const std::pair<const char*, double*> bounds[] = {
-      {"max_rotational_speed", &p.maxRotationalSpeed},
-      {"max_translational_speed", &p.maxTranslationalSpeed},
-      {"max_rotational_acceleration", &p.maxRotationalAcceleration},
-      {"max_translational_acceleration", &p.maxTranslationalAcceleration},
-      {"min_activation", &p.minActivation},
-      {"max_normalized_tendon_force", &p.maxNormTendonForce},
-      {"max_normalized_tendon_force_rate", &p.maxNormTendonForceRate}};
+  const std::tuple<const char*, double*, ValueRange> bounds[] = {
+      {"max_rotational_speed", &p.maxRotationalSpeed, ValueRange::upTo(1e4, "a maximum rotational speed (rad/s)")},
+      {"max_translational_speed", &p.maxTranslationalSpeed, ValueRange::upTo(1e3, "a maximum translational speed (m/s)")},
+      {"max_rotational_acceleration", &p.maxRotationalAcceleration, ValueRange::upTo(1e7, "a maximum rotational acceleration (rad/s^2)")},
+      {"max_translational_acceleration", &p.maxTranslationalAcceleration, ValueRange::upTo(1e6, "a maximum translational acceleration (m/s^2)")},
+      {"min_activation", &p.minActivation, ValueRange::upTo(1, "a minimum activation")},
+      {"max_normalized_tendon_force", &p.maxNormTendonForce, ValueRange::upTo(100, "a maximum tendon force (F_max)")},
+      {"max_normalized_tendon_force_rate", &p.maxNormTendonForceRate, ValueRange::upTo(1e6, "a maximum tendon force rate (F_max/s)")}};
   const JsonValue b = j.object("bounds");
   std::vector<std::string> boundKeys;
-  for (const auto& [key, value] : bounds) boundKeys.push_back(key);
+  for (const auto& [key, value, range] : bounds) boundKeys.push_back(key);
   b.allowOnly(boundKeys);
-  for (const auto& [key, value] : bounds) *value = b.number(key, *value);
+  for (const auto& [key, value, range] : bounds) *value = b.number(key, *value, range);
   if (j.has("half_cycle_duration")) {
-    const auto [lower, upper] = j["half_cycle_duration"].bounds();
+    const auto [lower, upper] = j["half_cycle_duration"].bounds(kDuration);
     if (!(lower > 0.0) || !(lower < upper)) j.fail("half_cycle_duration", "needs 0 < lower < upper");
     p.minDuration = lower;
     p.maxDuration = upper;

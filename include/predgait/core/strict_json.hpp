@@ -86,8 +86,8 @@ public:
   bool flag() const;
   /// One of `options`: "must be \"a\", \"b\" or \"c\", not \"d\"".
   std::string choice(const std::vector<std::string>& options) const;
-  /// [lower, upper] with lower <= upper.
-  std::pair<double, double> bounds() const;
+  /// [lower, upper] with lower <= upper, each in `range`.
+  std::pair<double, double> bounds(const ValueRange& range = {}) const;
   /// A list of exactly `count` finite numbers; `shape` says what it is
   /// ("[x, y, z]") in the error.
   std::vector<double> numbers(size_t count, const std::string& shape) const;

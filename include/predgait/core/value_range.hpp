@@ -25,6 +25,10 @@ struct ValueRange {
   static ValueRange notNegative(std::string meaning = "");
   /// [lower, upper].
   static ValueRange between(double lower, double upper, std::string meaning = "");
+  /// (0, upper]: a physical magnitude with a cap.
+  static ValueRange positiveUpTo(double upper, std::string meaning = "");
+  /// At most upper (no lower bound: a setting where <= 0 means "derive it").
+  static ValueRange upTo(double upper, std::string meaning = "");
 
   /// Finite and inside.
   bool contains(double x) const;

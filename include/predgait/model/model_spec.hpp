@@ -291,6 +291,7 @@ struct ModelSpec {
   std::string file;    ///< the file it was read from
   std::string groundLink;  ///< the root link (no inertial): the ground
   Eigen::Vector3d gravity{0.0, -9.80665, 0.0};
+  SourceLocation gravityWhere;  ///< where the file sets it (line 0: the default)
   GroundPlaneSpec groundPlane;
   std::vector<LinkSpec> links;            ///< in file order
   std::vector<JointSpec> joints;          ///< in file order

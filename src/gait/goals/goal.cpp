@@ -10,7 +10,9 @@ namespace predgait::gait {
 namespace {
 
 // The keys every goal takes besides its own.
-const NumberKey kWeight{"weight", ValueRange::notNegative()};
+// The cap: PredSim's largest weight (3e8) with room; beyond it the
+// objective's scale swamps Ipopt's tolerances (1e300 crawls, issue 27).
+const NumberKey kWeight{"weight", ValueRange::between(0, 1e12, "a goal's weight")};
 const char* const kDivideBy = "divide_by";
 
 }  // namespace
