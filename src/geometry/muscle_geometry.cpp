@@ -11,6 +11,7 @@
 #include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/geometry/wrap_surface.hpp"
+#include "predgait/model/physical_ranges.hpp"
 #include "predgait/multibody/kinematics.hpp"
 
 namespace fs = std::filesystem;
@@ -157,6 +158,9 @@ std::string fitFailure(const Model& model, const MuscleGeometry& mg, const muscl
 
 }  // namespace
 
+// The shortest MTU path taken for real: 0.1 mm, well below any fibre.
+constexpr double kShortestPath = 1e-4;
+
 MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySettings& settings) {
   MuscleGeometrySet set;
   const std::vector<MusclePath> paths = musclePaths(model);
@@ -164,9 +168,10 @@ MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySett
     MuscleGeometry mg;
     mg.name = paths[m].name;
     mg.coordinates = paths[m].spannedCoordinates;
+    const MuscleSpec& spec = model.spec().muscles[m];
+    const std::string element = elementWords(model.spec()).element(ModelElementKind::Muscle, mg.name);
     if (mg.coordinates.empty())
-      throw InputError(model.spec().muscles[m].where, "predgait:muscle name=\"" + mg.name + "\"",
-                       "the path crosses no joint (all points on one rigid body)");
+      throw InputError(spec.where, element, "the path crosses no joint (all points on one rigid body)");
     // One seed per MTU, so adding an MTU does not change the others' fits;
     // a left MTU shares its right partner's seed, so mirror-symmetric
     // geometry gets identical polynomials on both sides.
@@ -174,6 +179,13 @@ MuscleGeometrySet fitMuscleGeometry(const Model& model, const MuscleGeometrySett
     const unsigned int seed = settings.seed ^ static_cast<unsigned int>(std::stoull(hashText(canonical).substr(8), nullptr, 16));
     const muscle::MtuGeometrySamples samples =
         sampleMusclePath(model, paths[m], settings.numSamples, seed, &mg.redrawnPostures, &settings);
+    // A path of coincident points fits exactly (RMSE 0) and the MTU then
+    // cannot meet its fibre and tendon lengths: the solver fails far away.
+    if (samples.lengths.size() > 0 && samples.lengths.minCoeff() < kShortestPath)
+      throw InputError(spec.where, element,
+                       "the path is " + text::shortNumber(samples.lengths.minCoeff()) +
+                           " m long at some sampled postures, shorter than " + text::shortNumber(kShortestPath) +
+                           " m (its points coincide?): an MTU needs its path points apart");
     try {
       mg.fit = muscle::fitMtuPolynomial(samples, settings.fit);
     } catch (const Error& e) {

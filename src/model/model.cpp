@@ -10,6 +10,7 @@
 
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/model/model_parser.hpp"
+#include "predgait/model/physical_ranges.hpp"
 #include "predgait/model/simbody_model.hpp"
 #include "predgait/multibody/kinematics.hpp"
 #include "predgait/multibody/tree_data.hpp"
@@ -161,6 +162,12 @@ void Model::buildTree() {
   }
 }
 
+std::string Model::coordinateElement(const std::string& name) const {
+  // Mirror settings live on <predgait:coordinate>, whatever defines the coordinate.
+  return spec_->openSim ? elementWords(*spec_).element(ModelElementKind::Coordinate, name)
+                        : "predgait:coordinate name=\"" + name + "\"";
+}
+
 void Model::buildMirrorMap() {
   const ModelSpec& s = *spec_;
   // Axis directions in ground at the default posture decide the signs
@@ -175,9 +182,17 @@ void Model::buildMirrorMap() {
   for (int i = 0; i < numCoordinates(); ++i) {
     Coordinate& c = coordinates_[i];
     const CoordinateSpec* cs = s.findCoordinate(c.name);
-    const std::string element = "predgait:coordinate name=\"" + c.name + "\"";
+    const std::string element = coordinateElement(c.name);
     const std::string partnerName = cs->mirror ? *cs->mirror : mirroredName(c.name);
     const int partner = findCoordinate(partnerName);
+    // OpenSim files have no mirror property: the names pair the sides.
+    if (partner < 0 && s.openSim)
+      throw InputError(cs->where, element,
+                       "has no mirror partner: predgait pairs an OpenSim model's left and right coordinates by their "
+                       "names (_l and _r endings), and the model has no coordinate \"" + partnerName +
+                           "\"; give the other side that coordinate, remove this one's leg with a remove_links model "
+                           "edit (docs/model-edits.md), or convert the model (predgait convert) and name its partner "
+                           "with mirror=\"...\" on a <predgait:coordinate> element");
     if (partner < 0)
       throw InputError(cs->where, element,
                        "mirror partner \"" + partnerName + "\" does not exist (name it with mirror=\"...\")");
@@ -207,7 +222,7 @@ void Model::buildMirrorMap() {
     const Coordinate& p = coordinates_[c.mirror];
     if (p.mirror != i || p.mirrorSign != c.mirrorSign) {
       const CoordinateSpec* cs = s.findCoordinate(c.name);
-      throw InputError(cs->where, "predgait:coordinate name=\"" + c.name + "\"",
+      throw InputError(cs->where, coordinateElement(c.name),
                        "mirror map is not symmetric: \"" + c.name + "\" -> \"" + p.name + "\" (sign " +
                            std::to_string(c.mirrorSign) + ") but \"" + p.name + "\" -> \"" +
                            coordinates_[p.mirror].name + "\" (sign " + std::to_string(p.mirrorSign) + ")");

@@ -97,10 +97,6 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, std::vect
   return model;
 }
 
-// The elements of the format as its errors name them (physical ranges).
-const ModelElementWords kUrdfWords{"link", "joint", "coordinate", "predgait:muscle", "predgait:wrap",
-                                  "predgait:contact", "predgait:motor", "predgait:gravity", "predgait:ground_plane"};
-
 }  // namespace
 
 ModelSpec Parser::parse(const std::string& xml) {
@@ -150,7 +146,7 @@ ModelSpec Parser::parse(const std::string& xml) {
     else if (tag == "predgait:ignored") parseIgnored(e);
   }
   checkMirrors();
-  checkPhysicalRanges(spec_, kUrdfWords);
+  checkPhysicalRanges(spec_);
 
   checkWithUrdfdom(xml);
   return std::move(spec_);

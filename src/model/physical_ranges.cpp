@@ -123,10 +123,19 @@ void checkContact(Checker& c, const ContactSpec& k) {
 
 }  // namespace
 
-std::string ModelElementWords::element(const RangeProblem& p) const {
+std::string ModelElementWords::element(ModelElementKind kind, const std::string& name) const {
   const char* tags[] = {link, joint, coordinate, muscle, wrap, contact, motor, gravity, groundPlane};
-  const std::string tag = tags[static_cast<int>(p.kind)];
-  return p.name.empty() ? tag : tag + " name=" + text::inQuotes(p.name);
+  const std::string tag = tags[static_cast<int>(kind)];
+  return name.empty() ? tag : tag + " name=" + text::inQuotes(name);
+}
+
+const ModelElementWords& elementWords(const ModelSpec& spec) {
+  static const ModelElementWords urdf{"link", "joint", "coordinate", "predgait:muscle", "predgait:wrap",
+                                      "predgait:contact", "predgait:motor", "predgait:gravity",
+                                      "predgait:ground_plane"};
+  static const ModelElementWords openSim{"Body", "Joint", "Coordinate", "Muscle", "WrapObject",
+                                         "Force", "Actuator", "gravity", "ContactHalfSpace"};
+  return spec.openSim ? openSim : urdf;
 }
 
 std::vector<RangeProblem> physicalRangeProblems(const ModelSpec& spec) {
@@ -167,11 +176,11 @@ std::vector<RangeProblem> physicalRangeProblems(const ModelSpec& spec) {
   return std::move(c.problems);
 }
 
-void checkPhysicalRanges(const ModelSpec& spec, const ModelElementWords& words) {
+void checkPhysicalRanges(const ModelSpec& spec) {
   const std::vector<RangeProblem> problems = physicalRangeProblems(spec);
   if (problems.empty()) return;
   const RangeProblem& p = problems.front();
-  throw InputError(p.where, words.element(p), p.message);
+  throw InputError(p.where, elementWords(spec).element(p), p.message);
 }
 
 }  // namespace predgait

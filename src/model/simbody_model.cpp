@@ -8,6 +8,9 @@
 
 #include "predgait/actuator/passive_joint_torque.hpp"
 #include "predgait/model/model.hpp"
+#include "predgait/model/physical_ranges.hpp"
+#include "predgait/core/error.hpp"
+#include "predgait/core/text_numbers.hpp"
 
 namespace predgait {
 
@@ -37,8 +40,7 @@ Eigen::Matrix3d simbodyAcceptedInertia(const Eigen::Matrix3d& inertia) {
   return 0.5 * (fixed + fixed.transpose());
 }
 
-SimTK::Body bodyOf(const LinkSpec& link) {
-  if (!link.hasInertial || link.mass <= 0.0) return SimTK::Body::Massless();
+SimTK::Body rigidBodyOf(const LinkSpec& link) {
   const Eigen::Matrix3d accepted = simbodyAcceptedInertia(link.inertia);
   SimTK::Mat33 I;
   for (int r = 0; r < 3; ++r)
@@ -48,6 +50,24 @@ SimTK::Body bodyOf(const LinkSpec& link) {
   const SimTK::Inertia aboutCom(I);
   const SimTK::Inertia aboutOrigin = aboutCom.shiftFromMassCenter(com, link.mass);
   return SimTK::Body::Rigid(SimTK::MassProperties(link.mass, com, aboutOrigin));
+}
+
+SimTK::Body bodyOf(const ModelSpec& spec, const LinkSpec& link) {
+  if (!link.hasInertial || link.mass <= 0.0) return SimTK::Body::Massless();
+  // Simbody's own checks fail with its source file and line: name the link.
+  try {
+    return rigidBodyOf(link);
+  } catch (const std::exception& e) {
+    // Drop "SimTK Exception thrown at FILE:LINE:"; the rest on one line.
+    std::string why = e.what();
+    if (why.rfind("SimTK Exception thrown at", 0) == 0 && why.find('\n') != std::string::npos)
+      why = why.substr(why.find('\n') + 1);
+    for (char& c : why)
+      if (c == '\n') c = ' ';
+    why = std::string(text::trim(why));
+    throw InputError(link.where, elementWords(spec).element(ModelElementKind::Link, link.name),
+                     "Simbody refuses its mass properties (mass, centre of mass, inertia): " + why);
+  }
 }
 
 SimTK::Force::Gravity makeGravity(SimTK::GeneralForceSubsystem& forces, SimTK::SimbodyMatterSubsystem& matter,
@@ -107,13 +127,13 @@ SimbodyModel::SimbodyModel(const Model& model)
       SimTK::MobilizedBody parent = matter_.updMobilizedBody(bodyOfLink.at(link));
       SimTK::Transform inParent = toSimTK(joint->origin);
       if (joint->axes.empty()) {
-        SimTK::MobilizedBody::Weld weld(parent, inParent, bodyOf(child), SimTK::Transform());
+        SimTK::MobilizedBody::Weld weld(parent, inParent, bodyOf(s, child), SimTK::Transform());
         bodyOfLink[child.name] = weld.getMobilizedBodyIndex();
       } else {
         for (size_t a = 0; a < joint->axes.size(); ++a) {
           const AxisSpec& axis = joint->axes[a];
           const bool last = a + 1 == joint->axes.size();
-          const SimTK::Body body = last ? bodyOf(child) : SimTK::Body::Massless();
+          const SimTK::Body body = last ? bodyOf(s, child) : SimTK::Body::Massless();
           // Pin turns about its frames' z axis, Slider moves along x: align
           // that axis with ours on both sides so the body frame stays put.
           const SimTK::UnitVec3 u(toSimTK(axis.direction));

@@ -33,10 +33,6 @@ namespace {
 constexpr int kFirstSupportedVersion = 30000;
 constexpr int kFirstVersion4 = 40000;
 
-// OpenSim's words for the components, for the physical-range errors.
-const ModelElementWords kOsimWords{"Body", "Joint", "Coordinate", "Muscle", "WrapObject",
-                                   "Force", "Actuator", "gravity", "ContactHalfSpace"};
-
 }  // namespace
 
 ModelSpec Importer::run(const std::string& xml) {
@@ -60,6 +56,7 @@ ModelSpec Importer::run(const std::string& xml) {
   spec_.name = nameOf(model_);
   if (spec_.name.empty()) spec_.name = std::filesystem::path(file_).stem().string();
   spec_.file = file_;
+  spec_.openSim = true;
 
   index(model_, nullptr);
   readModelProperties();
@@ -71,7 +68,7 @@ ModelSpec Importer::run(const std::string& xml) {
   for (const XMLElement* f : forces_) importForce(f);
   for (const XMLElement* c : constraints_) importConstraint(c);
   checkIgnoreListUsed();
-  checkPhysicalRanges(spec_, kOsimWords);
+  checkPhysicalRanges(spec_);
   return std::move(spec_);
 }
 

@@ -245,3 +245,130 @@ TEST_F(HostileView, ViewReplacesOnlyAViewPage) {
   }
   EXPECT_EQ(slurp(d / "page.html"), before.at("view.html"));
 }
+
+namespace {
+
+// The planar walker with `from` replaced by `to` (once), and a tiny problem
+// solving it; returns the problem file.
+fs::path editedWalker(const fs::path& d, const std::string& from, const std::string& to,
+                      const std::string& problemKeys = "") {
+  std::string model = slurp(fs::path(PREDGAIT_SOURCE_DIR) / "models/planar_walker/planar_walker.urdf");
+  const size_t at = model.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) model.replace(at, from.size(), to);
+  write(d / "model.urdf", model);
+  std::string problem = kTinyProblem;
+  problem.replace(problem.find("planar_walker/planar_walker.urdf"), 32, (d / "model.urdf").string());
+  problem.insert(1, problemKeys);
+  write(d / "problem.json", problem);
+  return d / "problem.json";
+}
+
+// Refused before anything is written: exit 1, the message, no results
+// folder, the inputs as they were (and, where the refusal comes after the
+// MTU fit, only its cache beside the model).
+void expectRefused(const fs::path& d, const fs::path& problem, const std::string& message, bool fitted = false) {
+  fs::remove(d / "model.mtu-polynomials");
+  const auto before = snapshot(d);
+  const Outcome r = run(d, {"solve", problem.string(), "--out", (d / "out").string()});
+  EXPECT_EQ(r.status, 1) << message << ": " << r.err;
+  EXPECT_HAS(r.err, message);
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out")) << message;
+  EXPECT_FALSE(fs::exists(d / "out.lock")) << message;
+  auto after = snapshot(d);
+  if (fitted) after.erase("model.mtu-polynomials");
+  EXPECT_EQ(after, before) << message;
+}
+
+}  // namespace
+
+// Absurd magnitudes in a model file are named where they stand, with the
+// unit and the documented range: a body mass of 1e300 used to end in
+// "internal error: SimTK Exception thrown at MassProperties.h:542" (exit 3),
+// a contact radius of 1e300 after the solve, blaming a temporary file.
+TEST(HostileInput, AbsurdModelMagnitudesAreNamedWithTheirElementAndLine) {
+  const fs::path d = scratch("model_magnitudes");
+  const std::string model = (d / "model.urdf").string();
+  const struct {
+    std::string from, to, message;
+  } cases[] = {
+      {"<mass value=\"47.46\"/>", "<mass value=\"1e300\"/>",
+       model + ":19: <link name=\"pelvis\">: mass is 1e+300; a body's mass (kg) must be above 0 and at most 100000 "
+               "(docs/model-format.md#physical-ranges)"},
+      {"f_max=\"5137\"", "f_max=\"1e300\"",
+       model + ":195: <predgait:muscle name=\"soleus_r\">: F_max is 1e+300; a muscle's maximum isometric force F_max "
+               "(N) must be above 0 and at most 1000000"},
+      {"l_opt=\"0.04817055\"", "l_opt=\"1e300\"",
+       ":195: <predgait:muscle name=\"soleus_r\">: l_opt is 1e+300; a muscle's optimal fibre length l_opt (m)"},
+  };
+  for (const auto& c : cases) expectRefused(d, editedWalker(d, c.from, c.to), c.message);
+  // The first contact sphere's radius, whatever its value.
+  std::string walker = slurp(fs::path(PREDGAIT_SOURCE_DIR) / "models/planar_walker/planar_walker.urdf");
+  const size_t r0 = walker.find("radius=\"") + 8;
+  const std::string radius = walker.substr(r0, walker.find('"', r0) - r0);
+  expectRefused(d, editedWalker(d, "radius=\"" + radius + "\"", "radius=\"1e300\""),
+                "<predgait:contact name=\"heel_r\">: radius is 1e+300; a contact sphere's radius (m) must be above 0 "
+                "and at most 10");
+  fs::remove_all(d);
+}
+
+// A problem's absurd numbers are named with their key (a speed or gravity
+// of 1e300 used to say "the minimum half-cycle duration must be below the
+// maximum"; bounds of 1e300 ended in an opaque Ipopt failure).
+TEST(HostileInput, AbsurdProblemNumbersAreNamedWithTheirKey) {
+  const fs::path d = scratch("problem_magnitudes");
+  const struct {
+    std::string keys, message;
+  } cases[] = {
+      {"\"speed\": 1e300, ", "<\"speed\">: is 1e+300; the target speed (m/s) must be above 0 and at most 100"},
+      {"\"bounds\": {\"max_rotational_speed\": 1e308}, ",
+       "<\"bounds.max_rotational_speed\">: is 1e+308; a maximum rotational speed (rad/s) must be at most 10000"},
+      {"\"coordinate_bounds\": {\"pelvis_tilt\": [-1e300, 1e300]}, ",
+       "<\"coordinate_bounds.pelvis_tilt\">: lower bound is -1e+300; a coordinate bound (rad or m) must be at least "
+       "-10000 and at most 10000"},
+      {"\"objective\": [{\"goal\": \"muscle_activation\", \"weight\": 1e300}], ",
+       "<\"objective[0].weight\">: is 1e+300; a goal's weight must be at least 0 and at most 1000000000000"},
+      {"\"half_cycle_duration\": [0.1, 1e300], ", "<\"half_cycle_duration\">: upper bound is 1e+300"},
+  };
+  for (const auto& c : cases) {
+    // A later "speed" key would be a duplicate: drop the problem's own.
+    fs::path problem = editedWalker(d, "<robot", "<robot", c.keys);
+    if (c.keys.rfind("\"speed\"", 0) == 0) {
+      std::string text = slurp(problem);
+      text.erase(text.find("\"speed\": 1.2, "), 14);
+      write(problem, text);
+    }
+    expectRefused(d, problem, c.message);
+  }
+  fs::remove_all(d);
+}
+
+// An objective that is identically zero "converged" to an arbitrary gait.
+TEST(HostileInput, AnIdenticallyZeroObjectiveIsRefused) {
+  const fs::path d = scratch("zero_objective");
+  expectRefused(d,
+                editedWalker(d, "<robot", "<robot",
+                             "\"objective\": [{\"goal\": \"muscle_activation\", \"weight\": 0}, "
+                             "{\"goal\": \"joint_acceleration\", \"weight\": 0}], "),
+                "the objective is identically zero (every goal that acts on this model has weight 0)", true);
+  // Goals with nothing to act on (no motors in the planar walker) count as zero.
+  expectRefused(d, editedWalker(d, "<robot", "<robot", "\"objective\": [{\"goal\": \"motor_activation\", \"weight\": 1}], "),
+                "the objective is identically zero (none of its goals acts on anything in this model)", true);
+  fs::remove_all(d);
+}
+
+// A two-point path of coincident points (both on the ankle's axis) fitted
+// with RMSE 0 and failed later as Infeasible_Problem_Detected.
+TEST(HostileInput, AMusclePathOfCoincidentPointsIsRefused) {
+  const fs::path d = scratch("zero_length_path");
+  expectRefused(d,
+                editedWalker(d,
+                             "<predgait:point link=\"tibia_r\" xyz=\"-0.00232016 -0.1482 0.0068638\"/>\n"
+                             "    <predgait:point link=\"foot_r\" xyz=\"-0.0445721 -0.0100074 0.00239448\"/>",
+                             "<predgait:point link=\"tibia_r\" xyz=\"0 -0.415695 0\"/>\n"
+                             "    <predgait:point link=\"foot_r\" xyz=\"0 0 0\"/>"),
+                ":195: <predgait:muscle name=\"soleus_r\">: the path is 0 m long at some sampled postures, shorter "
+                "than 0.0001 m (its points coincide?)");
+  fs::remove_all(d);
+}

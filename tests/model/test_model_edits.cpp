@@ -303,6 +303,21 @@ TEST(ModelEdits, ScaleLinkMassScalesTheInertiaAndKeepsTheCom) {
   EXPECT_NE(errorOf({edit(ScaleLinkMassEdit{names({"ground"}), 2.0})}).find("is the ground"), std::string::npos);
 }
 
+// An edit can push a number out of its physical range (a factor of 1e300
+// is finite and positive): refused at the edit, naming the element.
+TEST(ModelEdits, AnEditLeavingANumberOutOfItsPhysicalRangeIsRefused) {
+  EXPECT_EQ(errorOf({edit(ScaleLinkMassEdit{names({"caudal1"}), 1e300}, 9)}),
+            "variant.json:9: <model edit 1 (scale_link_mass)>: link name=\"caudal1\": mass is 5e+299; a body's mass "
+            "(kg) must be above 0 and at most 100000 (docs/model-format.md#physical-ranges)");
+  SetMuscleParametersEdit strong;
+  strong.muscles = names({"cfl_r"});
+  strong.maxForceScale = 1e300;
+  EXPECT_NE(errorOf({edit(strong, 4)}).find("variant.json:4: <model edit 1 (set_muscle_parameters)>: muscle "
+                                            "name=\"cfl_r\": F_max is "),
+            std::string::npos)
+      << errorOf({edit(strong, 4)});
+}
+
 TEST(ModelEdits, ShiftCenterOfMass) {
   ModelSpec s = tailed();
   applyModelEdits(s, {edit(ShiftCenterOfMassEdit{names({"thorax"}), 0.5, std::nullopt}),

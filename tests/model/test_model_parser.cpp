@@ -508,6 +508,34 @@ TEST(ModelParser, StrictNumbers) {
     EXPECT_THROW(predgait::parseModelString(withMass(bad), "t.urdf"), InputError) << "\"" << bad << "\"";
 }
 
+// Finite but absurd numbers are refused at their element with the unit and
+// the range (docs/model-format.md#physical-ranges); the skeleton's own are
+// inside.
+TEST(ModelParser, NumbersOutsideTheirPhysicalRangeAreRefused) {
+  auto errorOf = [](const std::string& xml) -> std::string {
+    try {
+      predgait::parseModelString(xml, "t.urdf");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string heavy = skeleton("0 0 0");
+  heavy.replace(heavy.find("\"2.5\""), 5, "\"1e300\"");
+  EXPECT_EQ(errorOf(heavy), "t.urdf:4: <link name=\"body\">: mass is 1e+300; a body's mass (kg) must be above 0 and "
+                            "at most 100000 (docs/model-format.md#physical-ranges)");
+  EXPECT_EQ(errorOf(skeleton("0 0 0", "<predgait:gravity xyz=\"0 -1e300 0\"/>")),
+            "t.urdf:18: <predgait:gravity>: gravity is 1e+300; the magnitude of gravity (m/s^2) must be at least 0 and "
+            "at most 100 (docs/model-format.md#physical-ranges)");
+  std::string far = skeleton("0 0 0");
+  far.replace(far.find("xyz=\"1 2 3\""), 11, "xyz=\"1 2e6 3\"");
+  EXPECT_NE(errorOf(far).find("t.urdf:11: <joint name=\"slide\">: origin y is 2000000; a position in a body or joint "
+                              "frame (m) must be at least -100 and at most 100"),
+            std::string::npos)
+      << errorOf(far);
+  EXPECT_EQ(errorOf(skeleton("0 0 0")), "");
+}
+
 TEST(ModelParser, UrdfdomStaysQuiet) {
   // urdfdom's complaints become the error message, not console output.
   testing::internal::CaptureStderr();

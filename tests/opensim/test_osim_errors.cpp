@@ -98,6 +98,62 @@ TEST(OsimErrors, AnInertiaThatBreaksTheDynamicsIsAlwaysAnError) {
   }
 }
 
+// Absurd magnitudes are refused at the component, in OpenSim's words, with
+// the unit and the documented range (docs/model-format.md#physical-ranges).
+TEST(OsimErrors, NumbersOutsideTheirPhysicalRangeNameTheComponent) {
+  const std::string base = predgait::readFile(dataPath("bad_osim/base.osim"));
+  const struct {
+    std::string from, to, element;
+    int line;
+    std::string message;
+  } cases[] = {
+      {"<mass>5</mass>", "<mass>1e300</mass>", "Body name=\"thigh\"", 9,
+       "mass is 1e+300; a body's mass (kg) must be above 0 and at most 100000"},
+      {"<radius>0.03</radius>", "<radius>1e300</radius>", "Force name=\"contact_heel\"", 76,
+       "radius is 1e+300; a contact sphere's radius (m) must be above 0 and at most 10"},
+      {"<max_isometric_force>5000</max_isometric_force>", "<max_isometric_force>1e300</max_isometric_force>",
+       "Muscle name=\"vasti\"", 82, "F_max is 1e+300; a muscle's maximum isometric force F_max (N)"},
+      {"<Ground name=\"ground\"/>", "<gravity>0 -1e300 0</gravity><Ground name=\"ground\"/>", "gravity", 6,
+       "gravity is 1e+300; the magnitude of gravity (m/s^2) must be at least 0 and at most 100"},
+  };
+  for (const auto& c : cases) {
+    std::string xml = base;
+    ASSERT_NE(xml.find(c.from), std::string::npos) << c.from;
+    xml.replace(xml.find(c.from), c.from.size(), c.to);
+    try {
+      predgait::importOsimString(xml, "absurd.osim");
+      ADD_FAILURE() << c.to << " was accepted";
+    } catch (const predgait::InputError& e) {
+      EXPECT_EQ(e.element(), c.element) << e.what();
+      EXPECT_EQ(e.where().line, c.line) << e.what();
+      EXPECT_NE(e.message().find(c.message), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("docs/model-format.md#physical-ranges"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// OpenSim files have no mirror property: a sided coordinate without its
+// partner used to be told to add mirror= to a <predgait:coordinate>.
+TEST(OsimErrors, ACoordinateWithoutAMirrorPartnerIsToldWhatToDoForAnOsim) {
+  std::string xml = predgait::readFile(dataPath("bad_osim/base.osim"));
+  for (size_t at = xml.find("knee_angle"); at != std::string::npos; at = xml.find("knee_angle", at + 12))
+    xml.replace(at, 10, "knee_angle_r");
+  const predgait::ModelSpec spec = predgait::importOsimString(xml, "one_leg.osim");
+  try {
+    predgait::Model model(spec);
+    FAIL() << "a coordinate without a partner was accepted";
+  } catch (const predgait::InputError& e) {
+    EXPECT_EQ(e.element(), "Coordinate name=\"knee_angle_r\"") << e.what();
+    EXPECT_EQ(e.where().line, 36);
+    EXPECT_NE(e.message().find("has no mirror partner: predgait pairs an OpenSim model's left and right "
+                               "coordinates by their names (_l and _r endings), and the model has no coordinate "
+                               "\"knee_angle_l\""),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.message().find("remove_links model edit"), std::string::npos) << e.what();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Files, BadOsimTest, ::testing::ValuesIn(kBadFiles),
                          [](const ::testing::TestParamInfo<BadOsim>& info) { return std::string(info.param.file); });
 

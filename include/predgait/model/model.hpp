@@ -97,6 +97,8 @@ public:
 private:
   void buildTree();
   void buildMirrorMap();
+  /// The coordinate as the model file's errors name it (URDF or OpenSim).
+  std::string coordinateElement(const std::string& name) const;
 
   std::shared_ptr<const ModelSpec> spec_;
   std::shared_ptr<const multibody::KinematicTree> tree_;

@@ -289,6 +289,7 @@ struct AppliedEditSpec {
 struct ModelSpec {
   std::string name;    ///< <robot name=...>
   std::string file;    ///< the file it was read from
+  bool openSim = false;  ///< read from an OpenSim model (errors then use OpenSim's words)
   std::string groundLink;  ///< the root link (no inertial): the ground
   Eigen::Vector3d gravity{0.0, -9.80665, 0.0};
   SourceLocation gravityWhere;  ///< where the file sets it (line 0: the default)

@@ -36,14 +36,18 @@ struct ModelElementWords {
   const char* gravity;
   const char* groundPlane;
   /// `TAG name="NAME"` (the readers' element naming), or TAG alone.
-  std::string element(const RangeProblem& p) const;
+  std::string element(ModelElementKind kind, const std::string& name) const;
+  std::string element(const RangeProblem& p) const { return element(p.kind, p.name); }
 };
+
+/// The words of the format `spec` was read from (ModelSpec::openSim).
+const ModelElementWords& elementWords(const ModelSpec& spec);
 
 /// Every number of `spec` outside its physical range, in the spec's order.
 std::vector<RangeProblem> physicalRangeProblems(const ModelSpec& spec);
 
 /// Throws InputError for the first number of `spec` outside its range, at
-/// its element's line, the element named in `words`.
-void checkPhysicalRanges(const ModelSpec& spec, const ModelElementWords& words);
+/// its element's line, the element named in the words of its format.
+void checkPhysicalRanges(const ModelSpec& spec);
 
 }  // namespace predgait
