@@ -170,7 +170,7 @@ std::vector<RangeProblem> physicalRangeProblems(const ModelSpec& spec) {
     c.number("time constant", m.timeConstant, kTimeConstant);
   }
   c.element(spec.gravityWhere, ModelElementKind::Gravity, "");
-  c.number("gravity", spec.gravity.allFinite() ? spec.gravity.norm() : NAN, kGravity);
+  c.number("gravity", spec.gravity.allFinite() ? spec.gravity.stableNorm() : NAN, kGravity);
   c.element(spec.groundPlane.where, ModelElementKind::GroundPlane, "");
   c.number("height", spec.groundPlane.height, kPosition);
   return std::move(c.problems);

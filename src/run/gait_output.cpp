@@ -3,6 +3,7 @@
 #include "predgait/gait/gait_warnings.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 #include <set>
@@ -354,7 +355,13 @@ void findOutside(OutsideBounds& found, const std::string& name, const ocp::Bound
                  const Eigen::VectorXd& time) {
   const double margin = kGuessOutsideFactor * std::max(b.upper - b.lower, 1.0);
   for (Eigen::Index r = 0; r < values.size(); ++r) {
-    const double excess = std::max({b.lower - values[r], values[r] - b.upper, 0.0});
+    // Ipopt relaxes bounds by 1e-8 and the files round: a solution's own
+    // values stay quiet.
+    const double below = b.lower - values[r], above = values[r] - b.upper;
+    const double excess = std::max({below - 1e-6 * std::max(1.0, std::abs(b.lower)),
+                                    above - 1e-6 * std::max(1.0, std::abs(b.upper)), 0.0}) > 0.0
+                              ? std::max(below, above)
+                              : 0.0;
     if (!(excess > 0.0)) continue;
     ++found.count;
     if (excess <= found.excess) continue;

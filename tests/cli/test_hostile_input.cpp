@@ -5,6 +5,7 @@
 // view cases, which share one tiny solve (about a second).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -371,4 +372,41 @@ TEST(HostileInput, AMusclePathOfCoincidentPointsIsRefused) {
                 ":195: <predgait:muscle name=\"soleus_r\">: the path is 0 m long at some sampled postures, shorter "
                 "than 0.0001 m (its points coincide?)");
   fs::remove_all(d);
+}
+
+// A guess outside the bounds was moved inside silently, changing the answer
+// (a value of 1e300 gave 0.0516 against 0.0333): reported, and refused
+// further out than the bounds' width.
+TEST_F(HostileView, AGuessOutsideTheBoundsIsReportedAndRefusedFarOutside) {
+  const fs::path& d = *dir_;
+  const std::string sto = slurp(d / "result" / "half_cycle.sto");
+  auto guessWith = [&](const std::string& value, const std::string& name) {
+    // The first data row's first muscle activation (bounds [0.01, 1]).
+    const size_t header = sto.find("endheader\n") + 10, labelsEnd = sto.find('\n', header);
+    const std::string labels = sto.substr(header, labelsEnd - header);
+    const size_t column = std::count(labels.begin(), labels.begin() + labels.find("hamstrings_r_activation"), '\t');
+    size_t at = labelsEnd + 1;
+    for (size_t k = 0; k < column; ++k) at = sto.find('\t', at) + 1;
+    std::string text = sto;
+    text.replace(at, sto.find('\t', at) - at, value);
+    write(d / name, text);
+    std::string problem = kTinyProblem;
+    problem.insert(1, "\"initial_guess\": \"" + (d / name).string() + "\", ");
+    write(d / (name + ".json"), problem);
+    return (d / (name + ".json")).string();
+  };
+  Outcome r = run(d, {"solve", guessWith("1e300", "far.sto"), "--out", (d / "far").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_HAS(r.err, "far.sto: <guess>: holds 1 value(s) outside the problem's bounds, the furthest "
+                    "hamstrings_r_activation = 1e+300 at time 0 s, 1e+300 outside [0.01, 1]: further outside than the "
+                    "bounds' width (at least 1)");
+  EXPECT_FALSE(fs::exists(d / "far"));
+  r = run(d, {"solve", guessWith("1.5", "near.sto"), "--out", (d / "near").string()});
+  EXPECT_EQ(r.status, 1) << r.err;  // 3 iterations: not converged
+  EXPECT_HAS(r.err, "predgait: warning: the guess " + (d / "near.sto").string() +
+                        " holds 1 value(s) outside the problem's bounds, the furthest hamstrings_r_activation = 1.5 at "
+                        "time 0 s, 0.5 outside [0.01, 1]; the solver starts from them moved inside");
+  // A solution's own values (at its bounds, within Ipopt's relaxation) are no warning.
+  r = run(d, {"solve", guessWith("1.000000001", "own.sto"), "--out", (d / "own").string()});
+  EXPECT_EQ(r.err.find("outside the problem's bounds"), std::string::npos) << r.err;
 }
