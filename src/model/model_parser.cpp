@@ -26,6 +26,7 @@
 #include "model_parse_context.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/model/physical_ranges.hpp"
 
 namespace predgait {
 namespace model_parse {
@@ -145,6 +146,7 @@ ModelSpec Parser::parse(const std::string& xml) {
     else if (tag == "predgait:ignored") parseIgnored(e);
   }
   checkMirrors();
+  checkPhysicalRanges(spec_);
 
   checkWithUrdfdom(xml);
   return std::move(spec_);

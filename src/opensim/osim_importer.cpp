@@ -20,6 +20,7 @@
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/core/xml_syntax_error.hpp"
+#include "predgait/model/physical_ranges.hpp"
 
 namespace predgait {
 
@@ -55,6 +56,7 @@ ModelSpec Importer::run(const std::string& xml) {
   spec_.name = nameOf(model_);
   if (spec_.name.empty()) spec_.name = std::filesystem::path(file_).stem().string();
   spec_.file = file_;
+  spec_.openSim = true;
 
   index(model_, nullptr);
   readModelProperties();
@@ -66,6 +68,7 @@ ModelSpec Importer::run(const std::string& xml) {
   for (const XMLElement* f : forces_) importForce(f);
   for (const XMLElement* c : constraints_) importConstraint(c);
   checkIgnoreListUsed();
+  checkPhysicalRanges(spec_);
   return std::move(spec_);
 }
 
