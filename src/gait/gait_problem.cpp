@@ -339,12 +339,16 @@ void GaitProblem::declareBoundary() {
     stateMirror_[qdotState(j)] = qdotState(c.mirror);
     stateMirrorSign_[qdotState(j)] = c.mirrorSign;
   }
-  for (int i = 0; i < m_; ++i) {
-    const int p = dynamics_.muscles()[i].mirror;
-    stateMirror_[activationState(i)] = activationState(p);
-    for (int kind = 0; kind < dynamics_.mtuModel().numStateKinds(); ++kind)
-      if (dynamics_.mtuStateSlot(i, kind) >= 0) stateMirror_[mtuState(i, kind)] = mtuState(p, kind);
-  }
+  // MTU i's activation and own states (or their rates) map to its partner's.
+  auto mirrorMtus = [&](std::vector<int>& mirror, const auto& activation, const auto& own) {
+    for (int i = 0; i < m_; ++i) {
+      const int p = dynamics_.muscles()[i].mirror;
+      mirror[activation(i)] = activation(p);
+      for (int kind = 0; kind < dynamics_.mtuModel().numStateKinds(); ++kind)
+        if (dynamics_.mtuStateSlot(i, kind) >= 0) mirror[own(i, kind)] = own(p, kind);
+    }
+  };
+  mirrorMtus(stateMirror_, [&](int i) { return activationState(i); }, [&](int i, int kind) { return mtuState(i, kind); });
   for (int k = 0; k < k_; ++k) {
     const auto& mo = dynamics_.motors()[k];
     stateMirror_[motorState(k)] = motorState(mo.mirror);
@@ -357,12 +361,8 @@ void GaitProblem::declareBoundary() {
     controlMirror_[qddotControl(j)] = qddotControl(mdl.coordinate(j).mirror);
     controlMirrorSign_[qddotControl(j)] = mdl.coordinate(j).mirrorSign;
   }
-  for (int i = 0; i < m_; ++i) {
-    const int p = dynamics_.muscles()[i].mirror;
-    controlMirror_[activationRateControl(i)] = activationRateControl(p);
-    for (int kind = 0; kind < dynamics_.mtuModel().numStateKinds(); ++kind)
-      if (dynamics_.mtuStateSlot(i, kind) >= 0) controlMirror_[mtuRateControl(i, kind)] = mtuRateControl(p, kind);
-  }
+  mirrorMtus(controlMirror_, [&](int i) { return activationRateControl(i); },
+             [&](int i, int kind) { return mtuRateControl(i, kind); });
   for (int k = 0; k < k_; ++k) {
     controlMirror_[motorControl(k)] = motorControl(dynamics_.motors()[k].mirror);
     controlMirrorSign_[motorControl(k)] = stateMirrorSign_[motorState(k)];

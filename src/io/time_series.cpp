@@ -172,16 +172,19 @@ TimeSeriesTable readStorageFile(const std::string& path, UndefinedValues undefin
 
 namespace predgait {
 
-TimeSeriesTable inDegrees(const TimeSeriesTable& table, const Model& model) {
-  TimeSeriesTable out = table;
-  constexpr double kDegreesPerRadian = 57.29577951308232;
+void scaleRotationalColumns(TimeSeriesTable& table, const Model& model, double factor) {
   for (const Coordinate& c : model.coordinates()) {
     if (c.kind != AxisKind::Rotation) continue;
     for (const std::string& label : {c.name, c.name + "_speed", c.name + "_acceleration"}) {
-      const int col = out.column(label);
-      if (col >= 0) out.values.col(col) *= kDegreesPerRadian;
+      const int col = table.column(label);
+      if (col >= 0) table.values.col(col) *= factor;
     }
   }
+}
+
+TimeSeriesTable inDegrees(const TimeSeriesTable& table, const Model& model) {
+  TimeSeriesTable out = table;
+  scaleRotationalColumns(out, model, 57.29577951308232);
   out.inDegrees = true;
   return out;
 }

@@ -29,10 +29,7 @@ void Parser::parseContact(const XMLElement* e) {
                       "dynamic_friction", "viscous_friction", "transition_velocity", "constant_contact_force",
                       "hertz_smoothing", "hunt_crossley_smoothing", "mirror"});
   allowChildren(e, {});
-  ContactSpec c;
-  c.name = requiredName(e, "name");
-  c.where = where(e);
-  checkUnique(e, spec_.contacts, c.name, "contact");
+  ContactSpec c = namedElement(e, spec_.contacts, "contact");
   c.link = requiredName(e, "link");
   definedLink(e, c.link, "");
   c.center = requiredVector(e, "xyz");
@@ -57,10 +54,7 @@ void Parser::parseContact(const XMLElement* e) {
 void Parser::parseMotor(const XMLElement* e) {
   allowAttributes(e, {"name", "coordinate", "optimal_torque", "time_constant", "mirror"});
   allowChildren(e, {});
-  MotorSpec m;
-  m.name = requiredName(e, "name");
-  m.where = where(e);
-  checkUnique(e, spec_.motors, m.name, "motor");
+  MotorSpec m = namedElement(e, spec_.motors, "motor");
   m.coordinate = requiredName(e, "coordinate");
   if (!coordinateIndex_.count(m.coordinate))
     fail(e, "coordinate " + inQuotes(m.coordinate) + " is not defined by any joint");

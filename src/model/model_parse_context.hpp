@@ -159,6 +159,16 @@ private:
         fail(e, "duplicate " + std::string(what) + " name " + inQuotes(name) + " (first defined on line " +
                     std::to_string(item.where.line) + ")");
   }
+  /// A new element of a named list (a contact, motor, muscle, wrap): its
+  /// name (unique among `items`) and where it stands.
+  template <class T>
+  T namedElement(const XMLElement* e, const std::vector<T>& items, const char* what) const {
+    T item;
+    item.name = requiredName(e, "name");
+    item.where = where(e);
+    checkUnique(e, items, item.name, what);
+    return item;
+  }
 
   // ==================================================== state
   std::string file_;

@@ -28,10 +28,7 @@ void Parser::parseMuscle(const XMLElement* e) {
                       "tendon_stiffness", "fiber_damping", "rigid_tendon", "rest_length", "k_mtu", "max_force_scale",
                       "mirror"});
   allowChildren(e, {"predgait:point", "predgait:path_wrap"});
-  MuscleSpec m;
-  m.name = requiredName(e, "name");
-  m.where = where(e);
-  checkUnique(e, spec_.muscles, m.name, "muscle");
+  MuscleSpec m = namedElement(e, spec_.muscles, "muscle");
   m.maxIsometricForce = requiredNumber(e, "f_max");
   requirePositive(e, "f_max", m.maxIsometricForce);
   m.optimalFiberLength = requiredNumber(e, "l_opt");
@@ -74,10 +71,7 @@ void Parser::parseMuscle(const XMLElement* e) {
 void Parser::parseWrap(const XMLElement* e) {
   allowAttributes(e, {"name", "link", "type", "xyz", "rpy", "radius", "length", "dimensions", "quadrant"});
   allowChildren(e, {});
-  WrapSurfaceSpec w;
-  w.name = requiredName(e, "name");
-  w.where = where(e);
-  checkUnique(e, spec_.wraps, w.name, "wrap");
+  WrapSurfaceSpec w = namedElement(e, spec_.wraps, "wrap");
   w.link = requiredName(e, "link");
   definedLink(e, w.link, "");
   const std::string type(trim(requiredAttribute(e, "type")));

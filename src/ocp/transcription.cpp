@@ -345,12 +345,7 @@ void Transcription::Impl::ensureDerivatives(const double* z) {
 }
 
 void Transcription::Impl::evaluateEndpoint(bool derivatives) {
-  EndpointInput in;
-  in.x0 = x0.data();
-  in.xf = xf.data();
-  in.p = pPhys.data();
-  in.finalTime = T;
-  in.integrals = I.data();
+  const EndpointInput in = endpointInput(x0, xf, pPhys, T, I);
   EndpointOutput out;
   if (derivatives) {
     std::fill(phiGrad.begin(), phiGrad.end(), 0.0);

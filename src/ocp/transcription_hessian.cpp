@@ -422,12 +422,7 @@ void Transcription::hessian(const double* z, double objectiveFactor, const doubl
   auto endEvaluate = [&](std::vector<double>& g, std::vector<double>& bj) {
     std::fill(g.begin(), g.end(), 0.0);
     std::fill(bj.begin(), bj.end(), 0.0);
-    EndpointInput in;
-    in.x0 = x0.data();
-    in.xf = xf.data();
-    in.p = p.data();
-    in.finalTime = Tp;
-    in.integrals = I.data();
+    const EndpointInput in = Transcription::Impl::endpointInput(x0, xf, p, Tp, I);
     EndpointOutput out;
     out.objectiveGradient = g.data();
     out.bJac = m.nPb ? bj.data() : nullptr;

@@ -142,6 +142,17 @@ struct Transcription::Impl {
       P.evaluateNode(in, out, workspaces[worker].get());
     });
   }
+  // The endpoint function's input at (x(0), x(T), p, T, I).
+  static EndpointInput endpointInput(const std::vector<double>& x0, const std::vector<double>& xf,
+                                     const std::vector<double>& p, double T, const std::vector<double>& I) {
+    EndpointInput in;
+    in.x0 = x0.data();
+    in.xf = xf.data();
+    in.p = p.data();
+    in.finalTime = T;
+    in.integrals = I.data();
+    return in;
+  }
   // Node n's block of `width` values in `cache`, zeroed; null if width is 0.
   static double* zeroedBlock(std::vector<double>& cache, int n, int width) {
     double* block = cache.data() + static_cast<std::size_t>(n) * width;

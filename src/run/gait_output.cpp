@@ -436,16 +436,7 @@ ocp::Trajectory readGaitGuess(const std::string& path, const GaitProblem& proble
     if (const std::optional<OpenSimCoordinateLabel> c = openSimCoordinateLabel(label))
       label = c->coordinate + (c->speed ? "_speed" : "");
   const Model& model = problem.model();
-  if (t.inDegrees) {
-    constexpr double kRadiansPerDegree = 0.017453292519943295;
-    for (const Coordinate& c : model.coordinates()) {
-      if (c.kind != AxisKind::Rotation) continue;
-      for (const std::string& label : {c.name, c.name + "_speed", c.name + "_acceleration"}) {
-        const int col = t.column(label);
-        if (col >= 0) t.values.col(col) *= kRadiansPerDegree;
-      }
-    }
-  }
+  if (t.inDegrees) scaleRotationalColumns(t, model, 0.017453292519943295);
   derivedSpeeds(t, model, log, path);
   const std::vector<std::string>& states = problem.stateNames();
   const std::vector<std::string>& controls = problem.controlNames();

@@ -43,6 +43,9 @@ void writeCsvFile(const std::string& path, const TimeSeriesTable& table);
 
 namespace predgait {
 class Model;
+/// Multiplies every rotational coordinate's columns (its value, "_speed" and
+/// "_acceleration") by `factor`: degrees from radians and back.
+void scaleRotationalColumns(TimeSeriesTable& table, const Model& model, double factor);
 /// A copy of a coordinate table with every rotational coordinate's column
 /// (and its "_speed" column) converted to degrees, inDegrees set: the form
 /// OpenSim's .mot files take.
