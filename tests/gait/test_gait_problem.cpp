@@ -252,7 +252,7 @@ TEST(GaitStudyFile, ReadsAWholeProblem) {
 TEST(GaitStudyFile, BadContentIsAClearError) {
   expectStudyFileError("{\n  \"model\": \"biped3d/biped3d.urdf\",\n  \"speed\": 1.2,,\n}", "not valid JSON", 3);
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 0})", "\"speed\"");
-  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": -2})", "must be positive");
+  expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": -2})", "must be above 0");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf"})", "missing");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "sped": 2})", "\"sped\"");
   expectStudyFileError(R"({"model": "biped3d/biped3d.urdf", "speed": 1, "mesh": {"intervals": 1}})", "at least 2");

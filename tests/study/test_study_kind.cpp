@@ -60,12 +60,12 @@ protected:
 
 TEST_F(StudyKindSeam, TheRegisteredKindIsAKindOfStudyFiles) {
   const std::vector<std::string> names = studyKindNames();
-  EXPECT_EQ(names, (std::vector<std::string>{"runs", "grid", "ladder", "bisection", "first_converging"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"runs", "grid", "ladder", "bisection", "starts", "first_converging"}));
   try {
     readStudyText("{\"problem\": " + kProblem + "}", "toy.json", ".");
     ADD_FAILURE() << "a study without a kind was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("needs exactly one of \"runs\", \"grid\", \"ladder\", \"bisection\" and "
+    EXPECT_NE(std::string(e.what()).find("needs exactly one of \"runs\", \"grid\", \"ladder\", \"bisection\", \"starts\" and "
                                          "\"first_converging\""),
               std::string::npos)
         << e.what();
