@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include <tinyxml2.h>
 
@@ -49,12 +51,8 @@ public:
     out_.OpenElement("robot");
     attr("name", spec_.name);
     attr("xmlns:predgait", kModelFormatNamespace);
-    out_.OpenElement("predgait:gravity");
-    attr("xyz", vec(spec_.gravity));
-    out_.CloseElement();
-    out_.OpenElement("predgait:ground_plane");
-    attr("height", formatNumber(spec_.groundPlane.height));
-    out_.CloseElement();
+    leaf("predgait:gravity", {{"xyz", vec(spec_.gravity)}});
+    leaf("predgait:ground_plane", {{"height", formatNumber(spec_.groundPlane.height)}});
     for (const LinkSpec& link : spec_.links) writeLink(link);
     for (const JointSpec& joint : spec_.joints) writeJoint(joint);
     for (const CoordinateSpec& c : spec_.coordinates) writeCoordinate(c);
@@ -77,6 +75,12 @@ public:
 private:
   void attr(const char* name, const std::string& value) { out_.PushAttribute(name, value.c_str()); }
   void number(const char* name, double value) { attr(name, formatNumber(value)); }
+  // An element of attributes only, written in the order given.
+  void leaf(const char* name, std::initializer_list<std::pair<const char*, std::string>> attributes) {
+    out_.OpenElement(name);
+    for (const auto& [key, value] : attributes) attr(key, value);
+    out_.CloseElement();
+  }
 
   static bool isUrdfSingleAxis(const JointSpec& joint) {
     return joint.axes.size() == 1 && joint.axes[0].coordinate == joint.name;
@@ -87,22 +91,11 @@ private:
     attr("name", link.name);
     if (link.hasInertial) {
       out_.OpenElement("inertial");
-      out_.OpenElement("origin");
-      attr("xyz", vec(link.centerOfMass));
-      attr("rpy", "0 0 0");
-      out_.CloseElement();
-      out_.OpenElement("mass");
-      number("value", link.mass);
-      out_.CloseElement();
+      leaf("origin", {{"xyz", vec(link.centerOfMass)}, {"rpy", "0 0 0"}});
+      leaf("mass", {{"value", formatNumber(link.mass)}});
       const Eigen::Matrix3d& I = link.inertia;
-      out_.OpenElement("inertia");
-      number("ixx", I(0, 0));
-      number("ixy", I(0, 1));
-      number("ixz", I(0, 2));
-      number("iyy", I(1, 1));
-      number("iyz", I(1, 2));
-      number("izz", I(2, 2));
-      out_.CloseElement();
+      leaf("inertia", {{"ixx", formatNumber(I(0, 0))}, {"ixy", formatNumber(I(0, 1))}, {"ixz", formatNumber(I(0, 2))},
+                       {"iyy", formatNumber(I(1, 1))}, {"iyz", formatNumber(I(1, 2))}, {"izz", formatNumber(I(2, 2))}});
       out_.CloseElement();
     }
     out_.CloseElement();
@@ -115,28 +108,15 @@ private:
     if (joint.axes.empty()) attr("type", "fixed");
     else if (single) attr("type", joint.axes[0].kind == AxisKind::Rotation ? "revolute" : "prismatic");
     else attr("type", "floating");
-    out_.OpenElement("parent");
-    attr("link", joint.parent);
-    out_.CloseElement();
-    out_.OpenElement("child");
-    attr("link", joint.child);
-    out_.CloseElement();
-    out_.OpenElement("origin");
-    attr("xyz", vec(joint.origin.translation));
-    attr("rpy", vec(rpyOf(joint.origin.rotation)));
-    out_.CloseElement();
+    leaf("parent", {{"link", joint.parent}});
+    leaf("child", {{"link", joint.child}});
+    leaf("origin", {{"xyz", vec(joint.origin.translation)}, {"rpy", vec(rpyOf(joint.origin.rotation))}});
     if (single) {
       const CoordinateSpec* c = spec_.findCoordinate(joint.axes[0].coordinate);
-      out_.OpenElement("axis");
-      attr("xyz", vec(joint.axes[0].direction));
-      out_.CloseElement();
+      leaf("axis", {{"xyz", vec(joint.axes[0].direction)}});
       // URDF requires limit with effort and velocity; predgait ignores those.
-      out_.OpenElement("limit");
-      number("lower", c ? c->lower : 0.0);
-      number("upper", c ? c->upper : 0.0);
-      attr("effort", "0");
-      attr("velocity", "0");
-      out_.CloseElement();
+      leaf("limit", {{"lower", formatNumber(c ? c->lower : 0.0)}, {"upper", formatNumber(c ? c->upper : 0.0)},
+                     {"effort", "0"}, {"velocity", "0"}});
     } else {
       for (const AxisSpec& axis : joint.axes) {
         out_.OpenElement("predgait:axis");
@@ -163,14 +143,10 @@ private:
     if (c.mirrorSign) attr("mirror_sign", *c.mirrorSign > 0 ? "+1" : "-1");
     if (c.limitTorque) {
       const LimitTorqueSpec& t = *c.limitTorque;
-      out_.OpenElement("predgait:limit_torque");
-      number("lower_angle", t.lowerAngle);
-      number("upper_angle", t.upperAngle);
-      number("lower_gain", t.lowerGain);
-      number("lower_rate", t.lowerRate);
-      number("upper_gain", t.upperGain);
-      number("upper_rate", t.upperRate);
-      out_.CloseElement();
+      leaf("predgait:limit_torque",
+           {{"lower_angle", formatNumber(t.lowerAngle)}, {"upper_angle", formatNumber(t.upperAngle)},
+            {"lower_gain", formatNumber(t.lowerGain)}, {"lower_rate", formatNumber(t.lowerRate)},
+            {"upper_gain", formatNumber(t.upperGain)}, {"upper_rate", formatNumber(t.upperRate)}});
     }
     out_.CloseElement();
   }
@@ -227,11 +203,9 @@ private:
       attr("link", p.link);
       attr("xyz", vec(p.location));
       if (p.condition) {
-        out_.OpenElement("predgait:condition");
-        attr("coordinate", p.condition->coordinate);
-        number("lower", p.condition->lower);
-        number("upper", p.condition->upper);
-        out_.CloseElement();
+        leaf("predgait:condition", {{"coordinate", p.condition->coordinate},
+                                    {"lower", formatNumber(p.condition->lower)},
+                                    {"upper", formatNumber(p.condition->upper)}});
       }
       for (int i = 0; i < 3; ++i) {
         if (!p.moving[i]) continue;
