@@ -12,22 +12,19 @@
 
 namespace predgait::cli {
 
-namespace {
-const char* kUsage =
-    "usage: predgait compare RESULT_DIR REFERENCE [--grf FILE] [--cycles half|N] [--coordinates A,B,...]\n"
-    "                        [--no-swap] [--samples N] [--out DIR]\n";
-const char* kDescription =
-    "  Compares a results folder's gait cycle with a reference motion (.mot/.sto; coordinate names or\n"
-    "  OpenSim paths; degrees or radians as its header says): RMS per coordinate after the best phase\n"
-    "  shift (and left-right swap), ground reactions in body weights (--grf FILE, or the reference's\n"
-    "  own ground_force_* columns), stride length and duration, duty factor. REFERENCE holds half a\n"
-    "  cycle or whole cycles (--cycles; detected from its duration otherwise). Writes compare.json,\n"
-    "  compare.md and compare_NAME.svg overlays into DIR (default RESULT_DIR/compare_REFERENCE-NAME).\n";
-}  // namespace
-
 int runCompare(const Args& given) {
   Args args = given;
-  if (printedHelp(args, kUsage, kDescription)) return 0;
+  const char* usage =
+      "usage: predgait compare RESULT_DIR REFERENCE [--grf FILE] [--cycles half|N] [--coordinates A,B,...]\n"
+      "                        [--no-swap] [--samples N] [--out DIR]\n";
+  if (printedHelp(args, usage,
+                  "  Compares a results folder's gait cycle with a reference motion (.mot/.sto; coordinate names or\n"
+                  "  OpenSim paths; degrees or radians as its header says): RMS per coordinate after the best phase\n"
+                  "  shift (and left-right swap), ground reactions in body weights (--grf FILE, or the reference's\n"
+                  "  own ground_force_* columns), stride length and duration, duty factor. REFERENCE holds half a\n"
+                  "  cycle or whole cycles (--cycles; detected from its duration otherwise). Writes compare.json,\n"
+                  "  compare.md and compare_NAME.svg overlays into DIR (default RESULT_DIR/compare_REFERENCE-NAME).\n"))
+    return 0;
   study::ReferenceComparisonOptions options;
   if (const auto grf = takeOption(args, "--grf")) options.groundReactionsFile = *grf;
   if (const auto cycles = takeOption(args, "--cycles"))
@@ -41,7 +38,7 @@ int runCompare(const Args& given) {
   if (const auto samples = takeOption(args, "--samples")) options.samples = parsePositiveInt(*samples, "--samples");
   const std::optional<std::string> out = takeOption(args, "--out");
   if (args.size() != 2) {
-    std::cerr << kUsage;
+    std::cerr << usage;
     return 2;
   }
   const study::ReferenceComparison c = study::compareWithReference(args[0], args[1], options);

@@ -28,16 +28,16 @@ namespace {
 const char* kConvertUsage =
     "usage: predgait convert IN.osim OUT.urdf [--ignore NAME ...]\n"
     "       predgait convert MODEL OUT.osim [--ignore NAME ...]\n";
-const char* kConvertDescription =
-    "  Writes an OpenSim model as a predgait model file, leaving out the named components\n"
-    "  (docs/opensim-import.md); or a model (.urdf or .osim) as an OpenSim 4 model\n"
-    "  (docs/opensim-import.md, \"Export\"). The format is OUT's extension (.urdf or .osim).\n"
-    "  OUT must not be IN, nor a file convert did not write, nor a file of a results folder.\n";
 }  // namespace
 
 int runConvert(const Args& given) {
   Args args = given;
-  if (printedHelp(args, kConvertUsage, kConvertDescription)) return 0;
+  if (printedHelp(args, kConvertUsage,
+                  "  Writes an OpenSim model as a predgait model file, leaving out the named components\n"
+                  "  (docs/opensim-import.md); or a model (.urdf or .osim) as an OpenSim 4 model\n"
+                  "  (docs/opensim-import.md, \"Export\"). The format is OUT's extension (.urdf or .osim).\n"
+                  "  OUT must not be IN, nor a file convert did not write, nor a file of a results folder.\n"))
+    return 0;
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");
   requireArguments(args, {"IN", "OUT"}, kConvertUsage);

@@ -14,16 +14,13 @@
 
 namespace predgait::cli {
 
-namespace {
-const char* kUsage = "usage: predgait fit-muscles MODEL [--json] [--samples N] [--tolerance METRES] [--refit]\n";
-const char* kDescription =
-    "  Fits (or reloads from MODEL's .mtu-polynomials cache) the MTU geometry polynomials and\n"
-    "  reports their fit quality. Exit 1 if any MTU missed its thresholds (each is named).\n";
-}  // namespace
-
 int runFitMuscles(const Args& given) {
   Args args = given;
-  if (printedHelp(args, kUsage, kDescription)) return 0;
+  const char* usage = "usage: predgait fit-muscles MODEL [--json] [--samples N] [--tolerance METRES] [--refit]\n";
+  if (printedHelp(args, usage,
+                  "  Fits (or reloads from MODEL's .mtu-polynomials cache) the MTU geometry polynomials and\n"
+                  "  reports their fit quality. Exit 1 if any MTU missed its thresholds (each is named).\n"))
+    return 0;
   const bool json = takeFlag(args, "--json");
   geometry::MuscleGeometrySettings settings;
   bool refit = takeFlag(args, "--refit");
@@ -32,7 +29,7 @@ int runFitMuscles(const Args& given) {
     settings.fit.lengthTolerance = parsePositiveDouble(*v, "--tolerance");
     settings.fit.momentArmTolerance = settings.fit.lengthTolerance;
   }
-  requireArguments(args, {"MODEL"}, kUsage);
+  requireArguments(args, {"MODEL"}, usage);
   const Model model(run::readModelFile(args[0]));
   const geometry::MuscleGeometrySet set = geometry::loadOrFitMuscleGeometry(model, settings, refit);
 

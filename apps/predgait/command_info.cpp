@@ -26,10 +26,6 @@ namespace {
 
 const char* kInfoUsage =
     "usage: predgait info MODEL [--json] [--ignore NAME ...] [--strict] [--edits VARIANT_FILE]   (--ignore, --strict: .osim models)\n";
-const char* kInfoDescription =
-    "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving;\n"
-    "  --strict: the model's warnings (questionable inertias) are errors (.osim models);\n"
-    "  --edits: of the model as a model-variant file's edits leave it (docs/model-edits.md).\n";
 
 const char* kindName(AxisKind k) { return k == AxisKind::Rotation ? "rotation" : "translation"; }
 
@@ -180,7 +176,11 @@ void printText(const Model& model, std::ostream& os) {
 
 int runInfo(const Args& given) {
   Args args = given;
-  if (printedHelp(args, kInfoUsage, kInfoDescription)) return 0;
+  if (printedHelp(args, kInfoUsage,
+                  "  Coordinates, bodies, muscles, contacts and motors of a model, to check it before solving;\n"
+                  "  --strict: the model's warnings (questionable inertias) are errors (.osim models);\n"
+                  "  --edits: of the model as a model-variant file's edits leave it (docs/model-edits.md).\n"))
+    return 0;
   const bool json = takeFlag(args, "--json");
   OsimImportOptions options;
   options.ignore = takeRepeatedOption(args, "--ignore");

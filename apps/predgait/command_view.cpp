@@ -9,22 +9,19 @@
 
 namespace predgait::cli {
 
-namespace {
-const char* kUsage = "usage: predgait view OUT_DIR [--html FILE] [--model MODEL]\n";
-const char* kDescription =
-    "  Writes a self-contained HTML page (no network, no server) animating the results folder's\n"
-    "  gait cycle in 3D; default FILE is OUT_DIR/view.html, default MODEL OUT_DIR/model.urdf\n"
-    "  (docs/viewer.md). What cannot be drawn is named in warnings, on stderr and on the page.\n"
-    "  FILE is replaced only if it is a view page (predgait view's or a solve's).\n";
-}  // namespace
-
 int runView(const Args& given) {
   Args args = given;
-  if (printedHelp(args, kUsage, kDescription)) return 0;
+  const char* usage = "usage: predgait view OUT_DIR [--html FILE] [--model MODEL]\n";
+  if (printedHelp(args, usage,
+                  "  Writes a self-contained HTML page (no network, no server) animating the results folder's\n"
+                  "  gait cycle in 3D; default FILE is OUT_DIR/view.html, default MODEL OUT_DIR/model.urdf\n"
+                  "  (docs/viewer.md). What cannot be drawn is named in warnings, on stderr and on the page.\n"
+                  "  FILE is replaced only if it is a view page (predgait view's or a solve's).\n"))
+    return 0;
   view::ViewOptions options;
   const std::optional<std::string> html = takeOption(args, "--html");
   if (const auto model = takeOption(args, "--model")) options.modelFile = *model;
-  requireArguments(args, {"OUT_DIR"}, kUsage);
+  requireArguments(args, {"OUT_DIR"}, usage);
   if (!std::filesystem::is_directory(args[0])) throw Error(args[0] + ": not a results folder (no such folder)");
   const std::string file = html ? *html : args[0] + "/view.html";
   // Only a view page (its first comment, src/view/web/page.html) is
