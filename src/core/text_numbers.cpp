@@ -70,6 +70,12 @@ std::string formatNumber(double v) {
   return std::string(buffer.data(), result.ptr);
 }
 
+std::string formatNumbers(const std::vector<double>& values) {
+  std::string out;
+  for (double v : values) out += (out.empty() ? "" : " ") + formatNumber(v);
+  return out;
+}
+
 std::string shortNumber(double v) {
   std::ostringstream out;
   out.precision(6);

@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "predgait/core/text_numbers.hpp"
+
 namespace predgait::svg {
 
 namespace {
@@ -12,16 +14,19 @@ namespace {
 const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
+std::string escape(const std::string& s) { return text::markupEscaped(s); }
+
+// A white canvas of width x height (six significant digits from here on).
+void beginSvg(std::ostringstream& os, double width, double height) {
+  os << std::setprecision(6);
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+     << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+}
+
+// A bold title centred at x, 20 px from the top.
+void svgTitle(std::ostringstream& os, double x, int fontSize, const std::string& title) {
+  os << "<text x=\"" << x << "\" y=\"20\" text-anchor=\"middle\" font-size=\"" << fontSize
+     << "\" font-weight=\"bold\">" << escape(title) << "</text>\n";
 }
 
 std::string number(double v) {
@@ -111,12 +116,8 @@ std::string renderLinePlots(const std::vector<LinePlot>& panels, int columns, in
   const int head = title.empty() ? 0 : 30;
   const int width = columns * panelWidth, height = rows * panelHeight + head;
   std::ostringstream os;
-  os << std::setprecision(6);
-  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-     << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  if (!title.empty())
-    os << "<text x=\"" << width / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">"
-       << escape(title) << "</text>\n";
+  beginSvg(os, width, height);
+  if (!title.empty()) svgTitle(os, width / 2, 15, title);
   for (size_t i = 0; i < panels.size(); ++i)
     panel(os, panels[i], (i % columns) * panelWidth, head + (i / columns) * panelHeight, panelWidth, panelHeight);
   os << "</svg>\n";
@@ -130,11 +131,8 @@ std::string renderHeatMap(const HeatMap& map, int width) {
   const double height = top + bottom + rowHeight * nr;
   const double pw = width - left - right;
   std::ostringstream os;
-  os << std::setprecision(6);
-  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-     << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  os << "<text x=\"" << left + pw / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">"
-     << escape(map.title) << "</text>\n";
+  beginSvg(os, width, height);
+  svgTitle(os, left + pw / 2, 14, map.title);
   const double span = map.maxValue - map.minValue > 0 ? map.maxValue - map.minValue : 1.0;
   auto color = [&](double v) {
     const double t = std::clamp((v - map.minValue) / span, 0.0, 1.0);
@@ -205,11 +203,8 @@ std::string renderBarChart(const BarChart& chart, int width, int height) {
   hi += pad;
   auto yOf = [&](double v) { return top + (hi - v) / (hi - lo) * ph; };
   std::ostringstream os;
-  os << std::setprecision(6);
-  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-     << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  os << "<text x=\"" << left + pw / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">"
-     << escape(chart.title) << "</text>\n";
+  beginSvg(os, width, height);
+  svgTitle(os, left + pw / 2, 14, chart.title);
   const double step = tickStep(hi - lo, 5);
   for (double t = std::ceil(lo / step) * step; t <= hi + 1e-12; t += step) {
     os << "<line x1=\"" << left << "\" x2=\"" << left + pw << "\" y1=\"" << yOf(t) << "\" y2=\"" << yOf(t)

@@ -33,12 +33,9 @@ void Parser::parseContact(const XMLElement* e) {
   c.link = requiredName(e, "link");
   definedLink(e, c.link, "");
   c.center = requiredVector(e, "xyz");
-  c.radius = requiredNumber(e, "radius");
-  requirePositive(e, "radius", c.radius);
-  c.stiffness = requiredNumber(e, "stiffness");
-  requirePositive(e, "stiffness", c.stiffness);
-  c.dissipation = requiredNumber(e, "dissipation");
-  requireNonNegative(e, "dissipation", c.dissipation);
+  c.radius = requiredPositive(e, "radius");
+  c.stiffness = requiredPositive(e, "stiffness");
+  c.dissipation = requiredNonNegative(e, "dissipation");
   c.staticFriction = nonNegativeOr(e, "static_friction", c.staticFriction);
   c.dynamicFriction = nonNegativeOr(e, "dynamic_friction", c.dynamicFriction);
   c.viscousFriction = nonNegativeOr(e, "viscous_friction", c.viscousFriction);
@@ -58,8 +55,7 @@ void Parser::parseMotor(const XMLElement* e) {
   m.coordinate = requiredName(e, "coordinate");
   if (!coordinateIndex_.count(m.coordinate))
     fail(e, "coordinate " + inQuotes(m.coordinate) + " is not defined by any joint");
-  m.optimalTorque = requiredNumber(e, "optimal_torque");
-  requirePositive(e, "optimal_torque", m.optimalTorque);
+  m.optimalTorque = requiredPositive(e, "optimal_torque");
   m.timeConstant = positiveOr(e, "time_constant", m.timeConstant);
   m.mirror = optionalName(e, "mirror");
   spec_.motors.push_back(std::move(m));

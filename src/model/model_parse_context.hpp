@@ -80,6 +80,17 @@ private:
   void requirePositive(const XMLElement* e, const char* attr, double value) const;
   void requireNonNegative(const XMLElement* e, const char* attr, double value) const;
   double positiveOr(const XMLElement* e, const char* attr, double fallback) const;
+  /// requiredNumber, checked positive (or non-negative).
+  double requiredPositive(const XMLElement* e, const char* attr) const {
+    const double v = requiredNumber(e, attr);
+    requirePositive(e, attr, v);
+    return v;
+  }
+  double requiredNonNegative(const XMLElement* e, const char* attr) const {
+    const double v = requiredNumber(e, attr);
+    requireNonNegative(e, attr, v);
+    return v;
+  }
   double nonNegativeOr(const XMLElement* e, const char* attr, double fallback) const;
   void allowAttributes(const XMLElement* e, std::initializer_list<std::string_view> allowed) const;
   void allowChildren(const XMLElement* e, std::initializer_list<std::string_view> allowed) const;
@@ -155,9 +166,11 @@ private:
   template <class T>
   void checkUnique(const XMLElement* e, const std::vector<T>& items, const std::string& name, const char* what) const {
     for (const T& item : items)
-      if (item.name == name)
-        fail(e, "duplicate " + std::string(what) + " name " + inQuotes(name) + " (first defined on line " +
-                    std::to_string(item.where.line) + ")");
+      if (item.name == name) failDuplicate(e, what, name, item.where.line);
+  }
+  [[noreturn]] void failDuplicate(const XMLElement* e, const char* what, const std::string& name, int firstLine) const {
+    fail(e, "duplicate " + std::string(what) + " name " + inQuotes(name) + " (first defined on line " +
+                std::to_string(firstLine) + ")");
   }
   /// A new element of a named list (a contact, motor, muscle, wrap): its
   /// name (unique among `items`) and where it stands.

@@ -15,8 +15,7 @@ void Parser::parseLink(const XMLElement* e) {
   link.name = requiredName(e, "name");
   link.where = where(e);
   if (auto it = linkElements_.find(link.name); it != linkElements_.end())
-    fail(e, "duplicate link name " + inQuotes(link.name) + " (first defined on line " +
-                std::to_string(it->second->GetLineNum()) + ")");
+    failDuplicate(e, "link", link.name, it->second->GetLineNum());
   if (const XMLElement* inertial = atMostOne(e, "inertial")) {
     link.hasInertial = true;
     const XMLElement* origin = atMostOne(inertial, "origin");
@@ -72,8 +71,7 @@ void Parser::parseJoint(const XMLElement* e) {
   joint.name = requiredName(e, "name");
   joint.where = where(e);
   if (auto it = jointIndex_.find(joint.name); it != jointIndex_.end())
-    fail(e, "duplicate joint name " + inQuotes(joint.name) + " (first defined on line " +
-                std::to_string(jointElements_[it->second].joint->GetLineNum()) + ")");
+    failDuplicate(e, "joint", joint.name, jointElements_[it->second].joint->GetLineNum());
   std::string type(trim(requiredAttribute(e, "type")));
   const bool singleAxis = type == "revolute" || type == "continuous" || type == "prismatic";
   const bool multiAxis = type == "floating" || type == "planar";

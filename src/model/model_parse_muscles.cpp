@@ -29,12 +29,9 @@ void Parser::parseMuscle(const XMLElement* e) {
                       "mirror"});
   allowChildren(e, {"predgait:point", "predgait:path_wrap"});
   MuscleSpec m = namedElement(e, spec_.muscles, "muscle");
-  m.maxIsometricForce = requiredNumber(e, "f_max");
-  requirePositive(e, "f_max", m.maxIsometricForce);
-  m.optimalFiberLength = requiredNumber(e, "l_opt");
-  requirePositive(e, "l_opt", m.optimalFiberLength);
-  m.tendonSlackLength = requiredNumber(e, "l_ts");
-  requirePositive(e, "l_ts", m.tendonSlackLength);
+  m.maxIsometricForce = requiredPositive(e, "f_max");
+  m.optimalFiberLength = requiredPositive(e, "l_opt");
+  m.tendonSlackLength = requiredPositive(e, "l_ts");
   m.pennationAngleAtOptimal = nonNegativeOr(e, "alpha_opt", 0.0);
   if (!(m.pennationAngleAtOptimal < kHalfPi))
     fail(e, "alpha_opt=" + inQuotes(e->Attribute("alpha_opt")) + " must be below pi/2 (radians)");
@@ -87,12 +84,10 @@ void Parser::parseWrap(const XMLElement* e) {
     return wanted;
   };
   if (only("radius", w.shape != WrapShape::Ellipsoid)) {
-    w.radius = requiredNumber(e, "radius");
-    requirePositive(e, "radius", w.radius);
+    w.radius = requiredPositive(e, "radius");
   }
   if (only("length", w.shape == WrapShape::Cylinder)) {
-    w.length = requiredNumber(e, "length");
-    requirePositive(e, "length", w.length);
+    w.length = requiredPositive(e, "length");
   }
   if (only("dimensions", w.shape == WrapShape::Ellipsoid)) {
     w.dimensions = requiredVector(e, "dimensions");

@@ -17,15 +17,8 @@ namespace {
 
 using text::formatNumber;
 
-std::string vec(const Eigen::Vector3d& v) {
-  return formatNumber(v.x()) + " " + formatNumber(v.y()) + " " + formatNumber(v.z());
-}
-
-std::string list(const std::vector<double>& values) {
-  std::string out;
-  for (double v : values) out += (out.empty() ? "" : " ") + formatNumber(v);
-  return out;
-}
+std::string vec(const Eigen::Vector3d& v) { return text::formatNumbers({v.x(), v.y(), v.z()}); }
+std::string list(const std::vector<double>& values) { return text::formatNumbers(values); }
 
 // URDF rpy (R = Rz(yaw) Ry(pitch) Rx(roll)) of a rotation matrix.
 Eigen::Vector3d rpyOf(const Eigen::Matrix3d& R) {

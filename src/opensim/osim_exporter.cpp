@@ -34,15 +34,8 @@ std::string commentText(std::string s) {
 // each side (the importer narrows it back): docs/opensim-import.md.
 constexpr double kConditionTolerance = 1e-5;
 
-std::string numbers(const Eigen::Vector3d& v) {
-  return formatNumber(v.x()) + " " + formatNumber(v.y()) + " " + formatNumber(v.z());
-}
-
-std::string numbers(const std::vector<double>& v) {
-  std::string out;
-  for (double x : v) out += (out.empty() ? "" : " ") + formatNumber(x);
-  return out;
-}
+std::string numbers(const Eigen::Vector3d& v) { return text::formatNumbers({v.x(), v.y(), v.z()}); }
+std::string numbers(const std::vector<double>& v) { return text::formatNumbers(v); }
 
 // Body-fixed x-y-z angles (a, b, c) of R = Rx(a) Ry(b) Rz(c), the
 // convention of OpenSim's PhysicalOffsetFrame orientation and wrap objects'

@@ -128,6 +128,9 @@ private:
   // ------------------------------------------------------------ ignore list
   bool ignored(const std::string& name);
   void recordIgnored(const XMLElement* e, const std::string& reason);
+  /// Whether component `e` named `name` is left out (and recorded so): on
+  /// request, or disabled in the file (`enabled` false or isDisabled true).
+  bool leftOut(const XMLElement* e, const std::string& name, const char* enabled, const std::string& disabledReason);
   void checkIgnoreListUsed() const;
 
   // ------------------------------------------------------------ model level

@@ -13,17 +13,23 @@
 namespace predgait::osim_import {
 
 // ------------------------------------------------------------ forces
+bool Importer::leftOut(const XMLElement* e, const std::string& name, const char* enabled,
+                       const std::string& disabledReason) {
+  if (ignored(name)) {
+    recordIgnored(e, "left out on request");
+    return true;
+  }
+  if (!booleanOr(e, enabled, true) || booleanOr(e, "isDisabled", false)) {
+    recordIgnored(e, disabledReason);
+    return true;
+  }
+  return false;
+}
+
 void Importer::importForce(const XMLElement* f) {
   const std::string name = nameOf(f);
   const std::string tag = f->Name();
-  if (ignored(name)) {
-    recordIgnored(f, "left out on request");
-    return;
-  }
-  if (!booleanOr(f, "appliesForce", true) || booleanOr(f, "isDisabled", false)) {
-    recordIgnored(f, "disabled in the file (appliesForce false)");
-    return;
-  }
+  if (leftOut(f, name, "appliesForce", "disabled in the file (appliesForce false)")) return;
   if (muscleTypes().count(tag)) importMuscle(f);
   else if (tag == "SmoothSphereHalfSpaceForce") importSmoothContact(f);
   else if (tag == "HuntCrossleyForce") importHuntCrossley(f);
@@ -40,14 +46,7 @@ void Importer::importForce(const XMLElement* f) {
 
 void Importer::importConstraint(const XMLElement* c) {
   const std::string name = nameOf(c);
-  if (ignored(name)) {
-    recordIgnored(c, "left out on request");
-    return;
-  }
-  if (!booleanOr(c, "isEnforced", true) || booleanOr(c, "isDisabled", false)) {
-    recordIgnored(c, "disabled in the file");
-    return;
-  }
+  if (leftOut(c, name, "isEnforced", "disabled in the file")) return;
   unsupported(c, "predgait models have no kinematic constraints (leave it out with --ignore " + name + ")");
 }
 

@@ -28,6 +28,8 @@ NumberStatus parseNumber(std::string_view token, double& out);
 
 /// The shortest text that reads back as exactly `v` ("0.1", "1e-05", "3067776").
 std::string formatNumber(double v);
+/// formatNumber of each value, separated by single spaces ("0 -9.81 0").
+std::string formatNumbers(const std::vector<double>& values);
 /// Six significant digits, for messages.
 std::string shortNumber(double v);
 
