@@ -253,6 +253,25 @@ std::string gaitSummaryJson(const GaitSolution& s, const GaitProblem& problem) {
                           {"external_moment", m.mtpMotorMidstance->externalMoment},
                           {"motor_torque", m.mtpMotorMidstance->motorTorque}};
   }
+  // The unit of every number above (docs/results-folder.md), so that no key
+  // has to be guessed.
+  static const std::vector<std::pair<const char*, const char*>> kUnits = {
+      {"iterations", "1"}, {"solve_time_s", "s (wall)"}, {"evaluation_time_s", "s (wall)"},
+      {"ipopt_time_s", "s (wall)"}, {"mesh_intervals", "1"}, {"variables", "1"}, {"constraints", "1"},
+      {"jacobian_nonzeros", "1"}, {"objective", "1 (the goals' weighted sum, each divided as it says)"},
+      {"objective_terms", "1 (each goal's weighted term)"}, {"target_speed", "m/s"}, {"speed", "m/s"},
+      {"half_cycle_duration", "s"}, {"stride_duration", "s"}, {"stride_length", "m"}, {"stride_frequency", "1/s"},
+      {"stance_duration", "s"}, {"duty_factor", "1 (stance / stride duration)"}, {"step_width", "m"},
+      {"step_width_hip_heights", "1 (step width / hip height)"}, {"peak_vertical_grf_bw", "body weights"},
+      {"hip_height", "m"}, {"froude", "1 (v^2 / (g h))"}, {"alexander_stride_length", "m"},
+      {"alexander_stride_ratio", "1 (stride length / Alexander's)"},
+      {"mechanical_cost_of_transport", "J/(kg m)"}, {"metabolic_cost_of_transport", "J/(kg m)"},
+      {"percent_congruity", "% of the cycle"}, {"mtp_motor_share_midstance", "1 (motor torque / external moment)"},
+      {"mtp_midstance", "time s, external_moment and motor_torque N m"}};
+  nlohmann::json units = nlohmann::json::object();
+  for (const auto& [key, unit] : kUnits)
+    if (j.contains(key)) units[key] = unit;
+  j["units"] = units;
   return j.dump(2) + "\n";
 }
 

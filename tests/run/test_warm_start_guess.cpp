@@ -12,6 +12,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
 #include "predgait/run/gait_output.hpp"
@@ -190,4 +192,16 @@ TEST_F(WarmStartGuess, DerivedSpeedsAreTheCoordinatesRates) {
       EXPECT_NEAR(g.states(n, c), exact, (n == 0 || n == rows - 1 ? 0.1 : 0.01) * peak) << name << " row " << n;
     }
   }
+}
+
+// summary.json names the unit of every number it holds.
+TEST_F(WarmStartGuess, EveryNumberOfTheSummaryHasItsUnit) {
+  const nlohmann::json s = nlohmann::json::parse(predgait::readFile((resultFolder() / "summary.json").string()));
+  ASSERT_TRUE(s.contains("units") && s["units"].is_object());
+  for (const auto& [key, value] : s.items())
+    if (value.is_number()) {
+      EXPECT_TRUE(s["units"].contains(key)) << key << " has no unit";
+    }
+  EXPECT_EQ(s["units"]["stride_length"], "m");
+  EXPECT_EQ(s["units"]["peak_vertical_grf_bw"], "body weights");
 }
