@@ -270,6 +270,7 @@ GaitSolution solveGaitRun(const GaitRun& study, const std::string& outFolder, st
   // before Ipopt reported any has none to keep).
   if (state) solver::writeSolverState(folder.staging() + "/" + kSolverStateFileName, *state);
   writeGaitSolution(solution, setup.problem(), folder.staging());
+  if (!study.problemText.empty()) writeFileAtomically(folder.staging() + "/problem.json", study.problemText);
   solution.resultsFolder = folder.commit(summary.converged);
   if (solution.resultsFolder != folder.destination())
     log << "predgait: " << folder.destination() << " holds a converged result, kept; this non-converged one is in "

@@ -297,14 +297,20 @@ std::string problemWithAbsolutePaths(const std::string& text, const std::string&
 }
 
 GaitRun readProblemFile(const std::string& path) {
-  const JsonDocument doc(path, readInputFile(path, "problem file"), "problem file");
-  return readProblem(doc.root(), fs::path(path).parent_path().string());
+  const std::string text = readInputFile(path, "problem file");
+  const JsonDocument doc(path, text, "problem file");
+  const std::string folder = fs::path(path).parent_path().string();
+  GaitRun run = readProblem(doc.root(), folder);
+  run.problemText = problemWithAbsolutePaths(text, path, folder);
+  return run;
 }
 
 GaitRun readProblemText(const std::string& text, const std::string& source, const std::string& folder) {
   // Composed in memory (a study's runs): its lines are no file's.
   const JsonDocument doc(source, text, "problem file", false);
-  return readProblem(doc.root(), folder);
+  GaitRun run = readProblem(doc.root(), folder);
+  run.problemText = problemWithAbsolutePaths(text, source, folder);
+  return run;
 }
 
 }  // namespace predgait::run

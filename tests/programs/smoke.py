@@ -375,6 +375,12 @@ def solve_problem_file(ctx, stem, reference=False, **expected):
     out = ctx.path("out")
     stdout = ctx.run("predgait", ["solve", problem, "--out", out], 1)
     check("did not converge" in stdout and "results in " + out in stdout, "no 'did not converge ... results in OUT' line")
+    # The folder holds the problem it solved, which reads as the same problem.
+    solved = read_json(os.path.join(out, "problem.json"))
+    check(solved.get("speed") == p["speed"] and solved.get("mesh") == p.get("mesh"), "problem.json: %r" % solved)
+    again = json.loads(ctx.run("predgait", ["solve", os.path.join(out, "problem.json"), "--print-problem"], 0))
+    check(again == json.loads(ctx.run("predgait", ["solve", problem, "--print-problem"], 0)),
+          "problem.json prints another problem than the file solved")
     expected.setdefault("muscle_model", p.get("muscle_model", "hill"))
     if expected["muscle_model"] is None:
         del expected["muscle_model"]

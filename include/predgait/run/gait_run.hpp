@@ -73,6 +73,11 @@ struct GaitRun {
   double stallRelativeChange = 1e-4;
   int progressInterval = 10;  ///< iterations between progress lines (0: none)
   geometry::MuscleGeometrySettings geometry;
+  /// The problem file this run was read from, its relative paths made
+  /// absolute: written into the results folder as problem.json, so that the
+  /// folder says what was solved and `predgait solve DIR/problem.json`
+  /// solves it again. Empty for a run built in C++ (the example programs).
+  std::string problemText;
   /// The half cycle mirrors one side onto the other: each left-right
   /// difference of the model (mirrorDifferences) is logged as a warning, or
   /// with this set, refused as an error before the solve.
