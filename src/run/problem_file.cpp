@@ -277,14 +277,10 @@ GaitRun readProblem(const JsonValue& j, const std::string& folder) {
   return s;
 }
 
-}  // namespace
-
-std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder) {
-  const JsonDocument doc(source, text, "problem file", false);
-  doc.root().requireObject();
-  json j = doc.root().raw();
-  // Only what resolves against the folder changes: a shipped model's name
-  // and a ${VARIABLE} path mean the same wherever the problem is written.
+// The problem text with its relative paths made absolute: only what
+// resolves against the folder changes; a shipped model's name and a
+// ${VARIABLE} path mean the same wherever the problem is written.
+std::string withAbsolutePaths(json j, const std::string& folder) {
   for (const char* key : {"model", "initial_guess", "model_variant"}) {
     if (!j.contains(key) || !j.at(key).is_string()) continue;
     const std::string given = j.at(key).get<std::string>();
@@ -296,12 +292,19 @@ std::string problemWithAbsolutePaths(const std::string& text, const std::string&
   return j.dump(2) + "\n";
 }
 
+}  // namespace
+
+std::string problemWithAbsolutePaths(const std::string& text, const std::string& source, const std::string& folder) {
+  const JsonDocument doc(source, text, "problem file", false);
+  doc.root().requireObject();
+  return withAbsolutePaths(doc.root().raw(), folder);
+}
+
 GaitRun readProblemFile(const std::string& path) {
-  const std::string text = readInputFile(path, "problem file");
-  const JsonDocument doc(path, text, "problem file");
+  const JsonDocument doc(path, readInputFile(path, "problem file"), "problem file");
   const std::string folder = fs::path(path).parent_path().string();
   GaitRun run = readProblem(doc.root(), folder);
-  run.problemText = problemWithAbsolutePaths(text, path, folder);
+  run.problemText = withAbsolutePaths(doc.root().raw(), folder);
   return run;
 }
 
@@ -309,7 +312,7 @@ GaitRun readProblemText(const std::string& text, const std::string& source, cons
   // Composed in memory (a study's runs): its lines are no file's.
   const JsonDocument doc(source, text, "problem file", false);
   GaitRun run = readProblem(doc.root(), folder);
-  run.problemText = problemWithAbsolutePaths(text, source, folder);
+  run.problemText = withAbsolutePaths(doc.root().raw(), folder);
   return run;
 }
 

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "study_text.hpp"
+
 #include "predgait/analysis/cycle_signals.hpp"
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
@@ -420,8 +422,6 @@ ReferenceComparison compareWithReference(const std::string& resultFolder, const 
 
 namespace {
 
-nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "—";
   std::ostringstream s;
@@ -456,11 +456,11 @@ void writeReferenceComparison(const ReferenceComparison& c, const std::string& f
   j["worst_coordinate"] = c.worstCoordinate;
   j["coordinates"] = signalsJson(c.coordinates);
   j["ground_reactions"] = signalsJson(c.groundReactions);
-  j["stride_length_m"] = {{"predicted", numberOrNull(c.predictedStrideLength)},
-                          {"reference", numberOrNull(c.referenceStrideLength)}};
+  j["stride_length_m"] = {{"predicted", spell::numberOrNull(c.predictedStrideLength)},
+                          {"reference", spell::numberOrNull(c.referenceStrideLength)}};
   j["stride_duration_s"] = {{"predicted", c.predictedStrideDuration}, {"reference", c.referenceStrideDuration}};
-  j["duty_factor"] = {{"predicted", numberOrNull(c.predictedDutyFactor)},
-                      {"reference", numberOrNull(c.referenceDutyFactor)}};
+  j["duty_factor"] = {{"predicted", spell::numberOrNull(c.predictedDutyFactor)},
+                      {"reference", spell::numberOrNull(c.referenceDutyFactor)}};
   j["notes"] = c.notes;
   writeFileAtomically(folder + "/compare.json", j.dump(2) + "\n");
 

@@ -29,6 +29,7 @@ const char* stateName(StudyOutcome::State s) {
 }
 
 using spell::numberCell;
+using spell::numberOrNull;
 using spell::settingCell;
 using spell::settingOf;
 
@@ -111,7 +112,7 @@ std::string writeStudyResults(const Study& study, const std::string& dir,
                       {"converged", o.converged()},
                       {"iterations", o.iterations},
                       {"solve_time_s", o.solveSeconds},
-                      {"objective", std::isfinite(o.objective) ? json(o.objective) : json()},
+                      {"objective", numberOrNull(o.objective)},
                       {"metrics", m}});
     }
 

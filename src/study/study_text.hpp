@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "predgait/core/strict_json.hpp"
 #include "predgait/io/svg_plot.hpp"
 #include "predgait/study/study.hpp"
@@ -41,6 +43,8 @@ std::string numberCell(double x);
 std::string settingCell(const std::string& jsonText);
 /// The JSON text `run` sets `key` to, or "".
 std::string settingOf(const StudyRun& run, const std::string& key);
+/// A number as JSON, null where it is not finite (JSON has no nan).
+nlohmann::json numberOrNull(double x);
 /// The number a JSON text holds, or `fallback`.
 double numberOr(const std::string& jsonText, double fallback);
 /// One unlabelled panel of a single line, y against x.

@@ -59,8 +59,6 @@ double metricOf(const StudyStep& s, const std::string& key) {
   return it == s.outcome.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
 }
 
-json numberOrNull(double x) { return std::isfinite(x) ? json(x) : json(); }
-
 // A table cell of starts.md: four significant digits (empty if not finite).
 std::string cell(double x) {
   if (!std::isfinite(x)) return "";
@@ -75,8 +73,9 @@ void StartsStudy::read(const JsonValue& section, Study& s) {
   if (!section.isObject()) section.fail("must be an object {\"count\": N, \"amplitude\": a}");
   section.allowOnly({"count", "amplitude", "objective_tolerance", "rmsd_degrees"});
   count = section.wholeNumber("count", count, ValueRange::between(2, 1000, "starts"));
-  amplitude = section.number("amplitude", amplitude, ValueRange::between(0, 1, "a fraction of each variable's width"));
-  if (!(amplitude > 0.0)) section["amplitude"].fail("must be above 0 (the starts would all be the same)");
+  // Above 0: with none, every start would be the same.
+  amplitude = section.number("amplitude", amplitude,
+                             ValueRange::positiveUpTo(1, "a fraction of each variable's width"));
   objectiveTolerance = section.number("objective_tolerance", objectiveTolerance,
                                       ValueRange::between(0, 1, "a relative objective difference"));
   rmsdDegrees = section.number("rmsd_degrees", rmsdDegrees, ValueRange::between(0, 180, "degrees"));
@@ -104,7 +103,7 @@ json StartsStudy::answer(const Study&, const std::vector<std::vector<StudyStep>>
           {"converged", converged.size()},
           {"starts", count},
           {"worst_objective_above_best_percent",
-           numberOrNull(100.0 * (worst - best.outcome.objective) / std::abs(best.outcome.objective))}};
+           spell::numberOrNull(100.0 * (worst - best.outcome.objective) / std::abs(best.outcome.objective))}};
 }
 
 std::string StartsStudy::writeFiles(const Study&, const std::string& dir,
@@ -148,13 +147,13 @@ std::string StartsStudy::writeFiles(const Study&, const std::string& dir,
   for (const auto& chain : chains)
     for (const StudyStep& s : chain) {
       json m = json::object();
-      for (const std::string& k : metrics) m[k] = numberOrNull(metricOf(s, k));
+      for (const std::string& k : metrics) m[k] = spell::numberOrNull(metricOf(s, k));
       all.push_back({{"name", s.run.name},
                      {"seed", spell::numberOr(spell::settingOf(s.run, kSeedKey), 0)},
                      {"status", s.outcome.status},
                      {"converged", s.outcome.converged()},
                      {"iterations", s.outcome.iterations},
-                     {"objective", numberOrNull(s.outcome.objective)},
+                     {"objective", spell::numberOrNull(s.outcome.objective)},
                      {"metrics", m}});
     }
   std::ostringstream md;
@@ -179,10 +178,10 @@ std::string StartsStudy::writeFiles(const Study&, const std::string& dir,
     const double rmsd = shiftedRmsd(lead.angles, starts.front().angles);
     distinct.push_back({{"starts", members},
                         {"objective", lead.objective},
-                        {"above_best_percent", numberOrNull(above)},
+                        {"above_best_percent", spell::numberOrNull(above)},
                         {"rmsd_to_best_deg", rmsd},
-                        {"stride_length", numberOrNull(metricOf(step, "stride_length"))},
-                        {"duty_factor", numberOrNull(metricOf(step, "duty_factor"))}});
+                        {"stride_length", spell::numberOrNull(metricOf(step, "stride_length"))},
+                        {"duty_factor", spell::numberOrNull(metricOf(step, "duty_factor"))}});
     md << "| " << o + 1 << " | " << names << " | " << cell(lead.objective) << " | "
        << cell(above) << " % | " << cell(rmsd) << " | "
        << cell(metricOf(step, "stride_length")) << " | " << cell(metricOf(step, "duty_factor"))
