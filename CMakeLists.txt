@@ -105,7 +105,7 @@ predgait_concept(analysis DEPENDS core)
 predgait_concept(muscle DEPENDS core)
 predgait_concept(actuator DEPENDS core)
 predgait_concept(contact DEPENDS core)
-predgait_concept(solver DEPENDS core numdiff PUBLIC predgait_ipopt)
+predgait_concept(solver DEPENDS core numdiff PUBLIC predgait_ipopt PRIVATE $<BUILD_INTERFACE:predgait_mumps>)
 predgait_concept(ocp DEPENDS core solver)
 predgait_concept(model DEPENDS core multibody muscle actuator contact
   PUBLIC SimTKsimbody SimTKmath SimTKcommon
@@ -125,6 +125,8 @@ predgait_concept(run DEPENDS core multibody muscle model opensim geometry solver
 # Studies: many runs of one problem (kinds, the local and Slurm runners)
 # and the comparison reports of their results.
 predgait_concept(study DEPENDS core analysis model io gait run)
+# Post-optimal sensitivities of a solved run (docs/sensitivity.md).
+predgait_concept(sensitivity DEPENDS core model geometry solver ocp io gait run)
 
 add_library(predgait INTERFACE)
 add_library(predgait::predgait ALIAS predgait)

@@ -53,22 +53,30 @@ void checkLeftRight(const Model& model, const GaitRun& study, std::ostream* log)
 }
 }  // namespace
 
-GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log) {
+EditedModel editedModel(const GaitRun& study) {
+  EditedModel edited{readModelFile(findModelFile(study.modelFile)), study.problem};
+  // Locked coordinates are bounds of the problem, overriding its own.
+  for (const auto& [name, band] : applyModelEdits(edited.spec, study.modelEdits).coordinateBounds)
+    edited.settings.coordinateBounds[name] = ocp::Bounds(band.lower, band.upper);
+  return edited;
+}
+
+GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log)
+    : GaitRunSetup(study, (study.meshIntervals < 2 ? EditedModel{} : editedModel(study)), GaitRunSetupOptions{}, log) {}
+
+GaitRunSetup::GaitRunSetup(const GaitRun& study, EditedModel edited, const GaitRunSetupOptions& options,
+                           std::ostream* log) {
   // The speed is checked by GaitProblem, which C++ users may build alone.
   if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
-  ModelSpec spec = readModelFile(findModelFile(study.modelFile));
-  GaitProblemSettings settings = study.problem;
-  // Locked coordinates are bounds of the problem, overriding its own.
-  for (const auto& [name, band] : applyModelEdits(spec, study.modelEdits).coordinateBounds)
-    settings.coordinateBounds[name] = ocp::Bounds(band.lower, band.upper);
-  model_ = std::make_unique<Model>(std::move(spec));
+  GaitProblemSettings settings = std::move(edited.settings);
+  model_ = std::make_unique<Model>(std::move(edited.spec));
   if (log)
     for (const std::string& w : model_->spec().warnings) *log << "predgait: warning: " << w << "\n";
   checkLeftRight(*model_, study, log);
   // Known before the MTU fit, which can take minutes.
   gait::forwardCoordinateIndex(*model_, settings.forwardCoordinate);
   const geometry::MuscleGeometrySettings fitSettings = geometryFitSettings(*model_, study);
-  geometry_ = geometry::loadOrFitMuscleGeometry(*model_, fitSettings);
+  geometry_ = options.geometry ? *options.geometry : geometry::loadOrFitMuscleGeometry(*model_, fitSettings);
   if (log) {
     *log << "predgait: model " << model_->name() << " (" << model_->numCoordinates() << " coordinates, "
          << model_->spec().muscles.size() << " MTUs, " << model_->spec().contacts.size() << " contacts), MTU geometry "
@@ -86,11 +94,13 @@ GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log) {
   problem_ = std::make_unique<GaitProblem>(*model_, geometry_, settings);
   if (log)
     for (const std::string& d : problem_->derivedDefaults()) *log << "predgait: derived " << d << "\n";
-  ocp::TranscriptionOptions options;
-  options.scheme = study.scheme;
-  options.intervals = study.meshIntervals;
-  options.threads = study.threads;
-  transcription_ = std::make_unique<ocp::Transcription>(*problem_, options);
+  ocp::TranscriptionOptions transcriptionOptions;
+  transcriptionOptions.scheme = study.scheme;
+  transcriptionOptions.intervals = study.meshIntervals;
+  transcriptionOptions.threads = study.threads;
+  transcriptionOptions.scaling = options.scaling;
+  transcription_ = std::make_unique<ocp::Transcription>(*problem_, transcriptionOptions);
+  if (!options.initialGuess) return;
   std::ostringstream quiet;
   const ocp::Trajectory guess =
       study.initialGuess.empty()
@@ -116,7 +126,9 @@ namespace {
 const std::vector<std::pair<std::string, std::string>> kMultiplierWarmStartOptions = {
     {"warm_start_bound_push", "1e-6"}, {"warm_start_mult_bound_push", "1e-6"}, {"mu_init", "1e-4"}};
 
-solver::IpoptSolver solverFor(const GaitRun& study, std::ostream& log, bool withMultipliers = false) {
+}  // namespace
+
+solver::IpoptSolver ipoptSolverFor(const GaitRun& study, std::ostream& log, bool withMultipliers) {
   solver::IpoptSolver ipopt;
   if (withMultipliers)
     for (const auto& [name, value] : kMultiplierWarmStartOptions) ipopt.setOption(name, value);
@@ -125,6 +137,8 @@ solver::IpoptSolver solverFor(const GaitRun& study, std::ostream& log, bool with
   ipopt.setProgressStream(&log);
   return ipopt;
 }
+
+namespace {
 
 // The coarse meshes of a continuation, each solved from the one before;
 // returns the last one's solution (the fine mesh's guess).
@@ -143,7 +157,7 @@ ocp::Trajectory solveContinuation(const GaitRun& study, std::vector<SolveSummary
     GaitRunSetup setup(coarse);
     if (havePrevious) setup.transcription().setInitialGuess(previous);
     log << "predgait: mesh continuation, " << n << " intervals first\n";
-    const solver::SolveResult r = solverFor(coarse, log).solve(setup.transcription());
+    const solver::SolveResult r = ipoptSolverFor(coarse, log).solve(setup.transcription());
     if (!r.error.empty()) throw Error("gait study: the " + std::to_string(n) + "-interval continuation solve stopped: " + r.error);
     // Ctrl-C or a callback's stop means the whole study, not just this stage.
     if (r.interrupted) throw Error("gait study: stopped during the " + std::to_string(n) + "-interval continuation solve");
@@ -189,7 +203,7 @@ GaitSolution solveGaitRun(const GaitRun& study, const std::string& outFolder, st
   // First of all: a solve of hours must not be thrown away because --out
   // turns out unusable or busy at the end.
   ResultsFolder folder(outFolder, results);
-  solverFor(study, log).checkOptions();  // before the model is loaded and its muscles fitted
+  ipoptSolverFor(study, log).checkOptions();  // before the model is loaded and its muscles fitted
   std::vector<SolveSummary::Stage> stages;
   ocp::Trajectory coarse;
   if (!study.meshContinuation.empty()) coarse = solveContinuation(study, stages, log);
@@ -206,7 +220,7 @@ GaitSolution solveGaitRun(const GaitRun& study, const std::string& outFolder, st
   // time); `from`: its warm start.
   bool stalled = false;
   auto solveOnce = [&](const solver::SolveResult* from) {
-    solver::IpoptSolver ipopt = solverFor(study, log, from != nullptr);
+    solver::IpoptSolver ipopt = ipoptSolverFor(study, log, from != nullptr);
     stalled = false;
     std::optional<solver::StallDetector> stall;
     if (study.stallIterations > 0) {

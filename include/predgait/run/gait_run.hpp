@@ -17,6 +17,7 @@
 #include "predgait/ocp/guess_perturbation.hpp"
 #include "predgait/ocp/transcription.hpp"
 #include "predgait/solver/derivative_checker.hpp"
+#include "predgait/solver/ipopt_solver.hpp"
 
 namespace predgait::run {
 
@@ -89,11 +90,36 @@ struct GaitRun {
 /// neither gives one). Throws on a range for an unknown coordinate.
 geometry::MuscleGeometrySettings geometryFitSettings(const Model& model, const GaitRun& study);
 
+/// A study's model description with its edits applied, and its problem
+/// settings with the bounds those edits lock: what GaitRunSetup builds its
+/// model and problem from.
+struct EditedModel {
+  ModelSpec spec;
+  gait::GaitProblemSettings settings;
+};
+EditedModel editedModel(const GaitRun& study);
+
+/// How GaitRunSetup builds from an EditedModel the caller may have changed
+/// further (the perturbed models of a sensitivity analysis).
+struct GaitRunSetupOptions {
+  /// The MTU geometry to use instead of loading or fitting one: an earlier
+  /// setup's, whose model has the same muscle paths and coordinate ranges.
+  const geometry::MuscleGeometrySet* geometry = nullptr;
+  ocp::ScalingMode scaling = ocp::ScalingMode::FromBounds;
+  /// Set the study's initial guess (its cold start, or its guess file read
+  /// and interpolated, and perturbed as asked); otherwise the
+  /// transcription's default guess stays.
+  bool initialGuess = true;
+};
+
 /// A study's model, geometry, problem and transcription, built and checked.
 class GaitRunSetup {
 public:
   explicit GaitRunSetup(const GaitRun& study, std::ostream* log = nullptr);
+  GaitRunSetup(const GaitRun& study, EditedModel edited, const GaitRunSetupOptions& options,
+               std::ostream* log = nullptr);
   const Model& model() const { return *model_; }
+  const geometry::MuscleGeometrySet& geometry() const { return geometry_; }
   const gait::GaitProblem& problem() const { return *problem_; }
   ocp::Transcription& transcription() { return *transcription_; }
 
@@ -114,6 +140,11 @@ private:
 /// the results ended in is GaitSolution::resultsFolder. Progress goes to `log`.
 gait::GaitSolution solveGaitRun(const GaitRun& study, const std::string& outFolder, std::ostream& log,
                           const ResultsFolderOptions& results = {});
+
+/// The Ipopt solver a study's solves use: its "ipopt" options over
+/// predgait's defaults (with `withMultipliers`, a warm start's settings
+/// under them), progress every study.progressInterval iterations to `log`.
+solver::IpoptSolver ipoptSolverFor(const GaitRun& study, std::ostream& log, bool withMultipliers = false);
 
 /// The derivative checker on the study's full gait NLP at its initial guess.
 solver::DerivativeCheckReport checkGaitRunDerivatives(const GaitRun& study, std::ostream& log);
