@@ -19,6 +19,7 @@ int runConvert(const Args& args);
 int runView(const Args& args);
 int runStudyCommand(const Args& args);
 int runCompare(const Args& args);
+int runSensitivity(const Args& args);
 
 /// Bad usage of a command: main prints "predgait VERB: MESSAGE" (the
 /// message names the bad argument, then the command's usage) and exits 2.

@@ -145,6 +145,9 @@ const char* kUsage =
     "  compare RESULT_DIR REFERENCE [--grf FILE] [--cycles half|N] [--coordinates A,B,...] [--out DIR]\n"
     "                        a predicted gait against a reference motion: RMS per coordinate after the\n"
     "                        best phase shift, ground reactions, stride and duty factor (docs/analysis.md)\n"
+    "  sensitivity RESULT_DIR [--parameters FILE] [--metrics A,B,...] [--validate N|all] [--out DIR]\n"
+    "                        derivatives of the optimal objective, solution and metrics with respect to\n"
+    "                        every reconstructed number (KKT system at the optimum; docs/sensitivity.md)\n"
     "  check-derivatives PROBLEM_FILE [--tolerance X] [--hessian [--hessian-tolerance X]]\n"
     "                        compare the gait NLP's exact derivatives with central differences\n"
     "  --version             print the version\n"
@@ -171,7 +174,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const Args&)> verbs = {
       {"info", &runInfo}, {"fit-muscles", &runFitMuscles},
       {"solve", &runSolve}, {"check-derivatives", &runCheckDerivatives}, {"convert", &runConvert},
-      {"view", &runView}, {"study", &runStudyCommand}, {"compare", &runCompare}};
+      {"view", &runView}, {"study", &runStudyCommand}, {"compare", &runCompare},
+      {"sensitivity", &runSensitivity}};
   const auto found = verbs.find(verb);
   if (found == verbs.end()) {
     std::cerr << "predgait: unknown command '" << verb << "'\n" << kUsage;
