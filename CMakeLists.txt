@@ -169,6 +169,8 @@ install(DIRECTORY include/predgait DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/predgait/config.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/predgait)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/predgait/models
   PATTERN "__pycache__" EXCLUDE)
+# The licence (Apache-2.0, section 4: redistributions carry it and NOTICE) and the citation.
+install(FILES LICENSE NOTICE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT predgaitTargets NAMESPACE predgait:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/predgait)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/predgaitConfig.cmake.in

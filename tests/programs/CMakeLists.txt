@@ -42,6 +42,10 @@ predgait_program_test(predgait_study_coelophysis_tail_tests programs 600 PROCESS
 # predgait command's --help lists (about 2 s: --help only).
 predgait_program_test(readme_lists_every_option programs 120)
 
+# CITATION.cff's version is CMakeLists.txt's project version; LICENSE, NOTICE
+# and README's "Licence and citation" are there (reads files only: < 1 s).
+predgait_program_test(citation_matches_version programs 60)
+
 # README.md's programs and examples/'s targets each have a test above.
 add_test(NAME programs.every_program_has_a_smoke_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_coverage.py

@@ -587,7 +587,7 @@ def help_options(text):
 
 
 def readme_section(readme, title):
-    m = re.search(r"^## %s\n(.*?)^## " % re.escape(title), readme, re.S | re.M)
+    m = re.search(r"^## %s\n(.*?)(?=^## |\Z)" % re.escape(title), readme, re.S | re.M)
     check(m, "README.md has no section '## %s'" % title)
     return m.group(1)
 
@@ -656,6 +656,29 @@ def readme_lists_every_option(ctx):
     for p in problems:
         print("MISMATCH: " + p)
     check(not problems, "%d program(s) whose README options differ from their --help" % len(problems))
+
+
+# ------------------------------------------------------------ licence and citation
+@case("citation_matches_version")
+def citation_matches_version(ctx):
+    # CITATION.cff names the version of the top-level CMakeLists.txt's
+    # project() (so the two cannot drift), and the licence the root's LICENSE
+    # holds; README.md points to both files.
+    with open(os.path.join(ctx.source, "CMakeLists.txt")) as f:
+        project = re.search(r"^project\(predgait\s+VERSION\s+([0-9][0-9.]*)", f.read(), re.M)
+    check(project, "CMakeLists.txt has no 'project(predgait VERSION X.Y.Z'")
+    citation = read(os.path.join(ctx.source, "CITATION.cff"))
+    fields = dict(re.findall(r"^([a-z-]+):[ \t]*\"?([^\"\n]*?)\"?[ \t]*$", citation, re.M))
+    check(fields.get("cff-version") == "1.2.0", "CITATION.cff: cff-version %r, expected 1.2.0" % fields.get("cff-version"))
+    check(fields.get("version") == project.group(1),
+          "CITATION.cff: version %r, CMakeLists.txt's project version %s" % (fields.get("version"), project.group(1)))
+    check(fields.get("license") == "Apache-2.0", "CITATION.cff: license %r, expected Apache-2.0" % fields.get("license"))
+    contains(os.path.join(ctx.source, "LICENSE"), "Apache License", "Version 2.0, January 2004")
+    contains(os.path.join(ctx.source, "NOTICE"), "Copyright 2026 the predgait authors")
+    with open(os.path.join(ctx.source, "README.md")) as f:
+        section = readme_section(f.read(), "Licence and citation")
+    for name in ("LICENSE", "NOTICE", "CITATION.cff"):
+        check(name in section, "README.md's Licence and citation section does not name " + name)
 
 
 def main():
