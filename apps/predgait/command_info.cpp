@@ -29,6 +29,34 @@ const char* kInfoUsage =
 
 const char* kindName(AxisKind k) { return k == AxisKind::Rotation ? "rotation" : "translation"; }
 
+// A coordinate's unit (its value, range and bounds): the model format's, rad
+// or m (docs/model-format.md, "Joints").
+const char* coordinateUnit(AxisKind k) { return k == AxisKind::Rotation ? "rad" : "m"; }
+
+// The unit of every number `info --json` prints, by section and key
+// (docs/model-format.md gives each field's unit). Where it depends on the
+// coordinate's kind, each coordinate's "unit" (rad or m) says which.
+nlohmann::json unitsTable() {
+  const char* perCoordinate = "the coordinate's unit: rad (rotation) or m (translation)";
+  return {{"coordinates",
+           {{"range", perCoordinate},
+            {"default", perCoordinate},
+            {"damping", "N m s/rad (rotation) or N s/m (translation)"},
+            {"mirror_sign", "1 (+1 or -1)"},
+            {"coupled_axes", "1 (the axis: a unit vector in the joint frame)"}}},
+          {"bodies", {{"mass", "kg"}, {"center_of_mass", "m (in the link frame)"}}},
+          {"total_mass", "kg"},
+          {"muscles",
+           {{"max_isometric_force", "N"},
+            {"optimal_fiber_length", "m"},
+            {"tendon_slack_length", "m"},
+            {"pennation_angle_at_optimal", "rad"}}},
+          {"contacts",
+           {{"center", "m (in the link frame)"}, {"radius", "m"}, {"stiffness", "N/m"}, {"dissipation", "s/m"}}},
+          {"motors", {{"optimal_torque", "N m (rotation) or N (translation): by its coordinate's unit"}, {"time_constant", "s"}}},
+          {"edit_coordinate_bounds", perCoordinate}};
+}
+
 // The coupled axes of coordinate i, as "translation(1 0 0) SimmSpline" items.
 std::vector<std::string> coupledAxes(const Model& model, int i) {
   std::vector<std::string> out;
@@ -53,6 +81,7 @@ nlohmann::json toJson(const Model& model) {
   for (const Coordinate& c : model.coordinates()) {
     coordinates.push_back({{"name", c.name},
                            {"kind", kindName(c.kind)},
+                           {"unit", coordinateUnit(c.kind)},
                            {"joint", c.joint},
                            {"range", {c.lower, c.upper}},
                            {"default", c.defaultValue},
@@ -120,6 +149,7 @@ nlohmann::json toJson(const Model& model) {
   json edits = json::array();
   for (const AppliedEditSpec& e : model.spec().appliedEdits) edits.push_back(e.description);
   out["model_edits"] = edits;
+  out["units"] = unitsTable();
   return out;
 }
 
@@ -128,13 +158,15 @@ void printText(const Model& model, std::ostream& os) {
   os << model.numCoordinates() << " coordinates:\n";
   int width = 24;  // wide enough for the longest name and a blank
   for (const Coordinate& c : model.coordinates()) width = std::max(width, static_cast<int>(c.name.size()) + 2);
-  os << "  " << std::left << std::setw(width) << "name" << std::setw(12) << "kind" << std::setw(22) << "range"
-     << std::setw(10) << "default" << "mirror\n";
+  os << "  " << std::left << std::setw(width) << "name" << std::setw(12) << "kind" << std::setw(26) << "range"
+     << std::setw(14) << "default" << "mirror\n";
   for (const Coordinate& c : model.coordinates()) {
-    std::ostringstream range;
-    range << std::setprecision(4) << "[" << c.lower << ", " << c.upper << "]";
-    os << "  " << std::setw(width) << c.name << std::setw(12) << kindName(c.kind) << std::setw(22) << range.str()
-       << std::setw(10) << std::setprecision(4) << c.defaultValue << (c.mirrorSign > 0 ? "+" : "-")
+    const char* unit = coordinateUnit(c.kind);
+    std::ostringstream range, value;
+    range << std::setprecision(4) << "[" << c.lower << ", " << c.upper << "] " << unit;
+    value << std::setprecision(4) << c.defaultValue << " " << unit;
+    os << "  " << std::setw(width) << c.name << std::setw(12) << kindName(c.kind) << std::setw(26) << range.str()
+       << std::setw(14) << value.str() << (c.mirrorSign > 0 ? "+" : "-")
        << model.coordinate(c.mirror).name << (c.floatingBase ? "  (floating base)" : "") << "\n";
     for (const std::string& axis : coupledAxes(model, model.findCoordinate(c.name)))
       os << "    also moves a coupled axis: " << axis << "\n";
@@ -200,8 +232,11 @@ int runInfo(const Args& given) {
     std::cout << out.dump(2) << "\n";
   } else {
     printText(model, std::cout);
-    for (const auto& [name, band] : edited.coordinateBounds)
-      std::cout << "  problem bounds of " << name << ": [" << band.lower << ", " << band.upper << "]\n";
+    for (const auto& [name, band] : edited.coordinateBounds) {
+      const int i = model.findCoordinate(name);  // an edit's bounds name a coordinate of the edited model
+      std::cout << "  problem bounds of " << name << ": [" << band.lower << ", " << band.upper << "]"
+                << (i >= 0 ? std::string(" ") + coordinateUnit(model.coordinate(i).kind) : std::string()) << "\n";
+    }
   }
   return 0;
 }

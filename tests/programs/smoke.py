@@ -324,6 +324,7 @@ def predgait_info(ctx):
     check(len(tinamou["coordinates"]) == 18, "tinamou: %d coordinates" % len(tinamou["coordinates"]))
     check(len(tinamou["muscles"]) == 72, "tinamou: %d muscles" % len(tinamou["muscles"]))
     check(abs(tinamou["total_mass"] - 0.545) < 0.01, "tinamou: %g kg" % tinamou["total_mass"])
+    check(tinamou.get("units", {}).get("total_mass") == "kg", "info --json: the unit of total_mass is not kg")
     # --edits: a model variant's edits, applied and listed.
     variant = model(ctx, "coelophysis/variants/cranial_com.json")
     edited = info_json(ctx, model(ctx, "coelophysis/coelophysis.urdf"), "--edits", variant)
