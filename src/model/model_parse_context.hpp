@@ -27,6 +27,13 @@
 
 namespace predgait::model_parse {
 
+/// The coordinate-function elements (docs/model-format.md), in the order
+/// messages list them: children of predgait:location, predgait:axis and
+/// predgait:multiplier.
+inline constexpr const char* kFunctionElements[] = {
+    "predgait:constant", "predgait:linear",           "predgait:simm_spline", "predgait:polynomial",
+    "predgait:sine",     "predgait:step",             "predgait:piecewise_linear", "predgait:multiplier"};
+
 using tinyxml2::XMLElement;
 
 using text::inQuotes;

@@ -3,7 +3,9 @@
 // coupled axes follow (model_parse_context.hpp).
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "model_parse_context.hpp"
@@ -16,8 +18,18 @@ namespace {
 constexpr double kHalfPi = 1.5707963267948966;
 
 bool isFunctionElement(std::string_view name) {
-  return name == "predgait:constant" || name == "predgait:linear" || name == "predgait:simm_spline" ||
-         name == "predgait:polynomial" || name == "predgait:multiplier";
+  return std::any_of(std::begin(kFunctionElements), std::end(kFunctionElements),
+                     [&](const char* f) { return name == f; });
+}
+
+// "<predgait:constant>, <predgait:linear>, ... or <predgait:multiplier>"
+// (`last` joins the last two).
+std::string functionElementList(const char* last) {
+  std::string out;
+  const size_t n = std::size(kFunctionElements);
+  for (size_t i = 0; i < n; ++i)
+    out += (i == 0 ? "" : i + 1 == n ? last : ", ") + std::string("<") + kFunctionElements[i] + ">";
+  return out;
 }
 
 }  // namespace
@@ -183,13 +195,11 @@ CoordinateFunction Parser::onlyFunction(const XMLElement* e) const {
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (!isFunctionElement(c->Name()))
       fail(c, "unexpected element <" + std::string(c->Name()) + "> inside <" + e->Name() +
-                  "> (allowed: one of <predgait:constant>, <predgait:linear>, <predgait:simm_spline>, "
-                  "<predgait:polynomial>, <predgait:multiplier>)");
+                  "> (allowed: one of " + functionElementList(", ") + ")");
     if (function) fail(c, "<" + std::string(e->Name()) + "> holds one function, found a second");
     function = c;
   }
-  if (!function) fail(e, tagOf(e) + "needs a function element (<predgait:constant>, <predgait:linear>, "
-                                    "<predgait:simm_spline>, <predgait:polynomial> or <predgait:multiplier>)");
+  if (!function) fail(e, tagOf(e) + "needs a function element (" + functionElementList(" or ") + ")");
   return functionOf(function);
 }
 
@@ -213,7 +223,19 @@ CoordinateFunction Parser::functionOf(const XMLElement* f) const {
       allowAttributes(f, {"coefficients"});
       return CoordinateFunction::polynomial(requiredNumberList(f, "coefficients"));
     }
+    if (name == "predgait:sine") {
+      allowAttributes(f, {"amplitude", "omega", "phase", "offset"});
+      return CoordinateFunction::sine(requiredNumber(f, "amplitude"), requiredNumber(f, "omega"),
+                                      optionalNumber(f, "phase").value_or(0.0), optionalNumber(f, "offset").value_or(0.0));
+    }
+    if (name == "predgait:step") {
+      allowAttributes(f, {"start", "end", "start_value", "end_value"});
+      return CoordinateFunction::step(requiredNumber(f, "start"), requiredNumber(f, "end"),
+                                      requiredNumber(f, "start_value"), requiredNumber(f, "end_value"));
+    }
     allowAttributes(f, {"x", "y"});
+    if (name == "predgait:piecewise_linear")
+      return CoordinateFunction::piecewiseLinear(requiredNumberList(f, "x"), requiredNumberList(f, "y"));
     return CoordinateFunction::simmSpline(requiredNumberList(f, "x"), requiredNumberList(f, "y"));
   } catch (const InputError&) {
     throw;

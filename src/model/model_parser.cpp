@@ -38,27 +38,26 @@ constexpr std::string_view kPrefix = "predgait:";
 const std::map<std::string, std::vector<std::string>, std::less<>>& extensionPlacement() {
   static const std::vector<std::string> functionParents = {"predgait:location", "predgait:multiplier",
                                                            "predgait:axis"};
-  static const std::map<std::string, std::vector<std::string>, std::less<>> placement = {
-      {"predgait:axis", {"joint"}},
-      {"predgait:coordinate", {"robot"}},
-      {"predgait:limit_torque", {"predgait:coordinate"}},
-      {"predgait:muscle", {"robot"}},
-      {"predgait:point", {"predgait:muscle"}},
-      {"predgait:path_wrap", {"predgait:muscle"}},
-      {"predgait:wrap", {"robot"}},
-      {"predgait:condition", {"predgait:point"}},
-      {"predgait:location", {"predgait:point"}},
-      {"predgait:constant", functionParents},
-      {"predgait:linear", functionParents},
-      {"predgait:simm_spline", functionParents},
-      {"predgait:polynomial", functionParents},
-      {"predgait:multiplier", functionParents},
-      {"predgait:contact", {"robot"}},
-      {"predgait:motor", {"robot"}},
-      {"predgait:gravity", {"robot"}},
-      {"predgait:ground_plane", {"robot"}},
-      {"predgait:ignored", {"robot"}},
-  };
+  static const std::map<std::string, std::vector<std::string>, std::less<>> placement = [] {
+    std::map<std::string, std::vector<std::string>, std::less<>> m = {
+        {"predgait:axis", {"joint"}},
+        {"predgait:coordinate", {"robot"}},
+        {"predgait:limit_torque", {"predgait:coordinate"}},
+        {"predgait:muscle", {"robot"}},
+        {"predgait:point", {"predgait:muscle"}},
+        {"predgait:path_wrap", {"predgait:muscle"}},
+        {"predgait:wrap", {"robot"}},
+        {"predgait:condition", {"predgait:point"}},
+        {"predgait:location", {"predgait:point"}},
+        {"predgait:contact", {"robot"}},
+        {"predgait:motor", {"robot"}},
+        {"predgait:gravity", {"robot"}},
+        {"predgait:ground_plane", {"robot"}},
+        {"predgait:ignored", {"robot"}},
+    };
+    for (const char* f : kFunctionElements) m.emplace(f, functionParents);
+    return m;
+  }();
   return placement;
 }
 

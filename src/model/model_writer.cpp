@@ -161,10 +161,22 @@ private:
         attr("coefficients", list(p));
         break;
       case CoordinateFunction::Kind::SimmSpline:
-        out_.OpenElement("predgait:simm_spline");
+      case CoordinateFunction::Kind::PiecewiseLinear:
+        out_.OpenElement(f.kind() == CoordinateFunction::Kind::SimmSpline ? "predgait:simm_spline"
+                                                                           : "predgait:piecewise_linear");
         attr("x", list(f.knotsX()));
         attr("y", list(f.knotsY()));
         break;
+      case CoordinateFunction::Kind::Sine:
+      case CoordinateFunction::Kind::Step: {
+        // Four parameters each, as CoordinateFunction::parameters orders them.
+        static const char* const kSine[] = {"amplitude", "omega", "phase", "offset"};
+        static const char* const kStep[] = {"start", "end", "start_value", "end_value"};
+        const bool sine = f.kind() == CoordinateFunction::Kind::Sine;
+        out_.OpenElement(sine ? "predgait:sine" : "predgait:step");
+        for (size_t i = 0; i < 4; ++i) number((sine ? kSine : kStep)[i], p[i]);
+        break;
+      }
       case CoordinateFunction::Kind::Multiplier:
         out_.OpenElement("predgait:multiplier");
         number("scale", p[0]);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "predgait/core/error.hpp"
+#include "predgait/core/text_numbers.hpp"
 
 namespace predgait {
 
@@ -41,20 +42,57 @@ CoordinateFunction CoordinateFunction::multiplier(double scale, const Coordinate
   return f;
 }
 
-CoordinateFunction CoordinateFunction::simmSpline(std::vector<double> x, std::vector<double> y) {
+CoordinateFunction CoordinateFunction::throughKnots(Kind kind, std::vector<double> x, std::vector<double> y) {
+  const std::string type = openSimName(kind);
   if (x.size() != y.size())
-    throw Error("a SimmSpline needs as many y values as x values (" + std::to_string(x.size()) + " x, " +
+    throw Error("a " + type + " needs as many y values as x values (" + std::to_string(x.size()) + " x, " +
                 std::to_string(y.size()) + " y)");
-  if (x.size() < 2) throw Error("a SimmSpline needs at least 2 knots, got " + std::to_string(x.size()));
+  if (x.size() < 2) throw Error("a " + type + " needs at least 2 knots, got " + std::to_string(x.size()));
   for (size_t i = 0; i + 1 < x.size(); ++i)
     if (!(x[i] <= x[i + 1]))
-      throw Error("SimmSpline knots must not decrease (x[" + std::to_string(i) + "] > x[" + std::to_string(i + 1) +
-                  "])");
-  CoordinateFunction f(Kind::SimmSpline);
+      throw Error(type + " knots must not decrease (x[" + std::to_string(i) + "] > x[" + std::to_string(i + 1) + "])");
+  CoordinateFunction f(kind);
   f.x_ = std::move(x);
   f.y_ = std::move(y);
+  return f;
+}
+
+CoordinateFunction CoordinateFunction::simmSpline(std::vector<double> x, std::vector<double> y) {
+  CoordinateFunction f = throughKnots(Kind::SimmSpline, std::move(x), std::move(y));
   f.fitSimmSpline();
   return f;
+}
+
+CoordinateFunction CoordinateFunction::piecewiseLinear(std::vector<double> x, std::vector<double> y) {
+  CoordinateFunction f = throughKnots(Kind::PiecewiseLinear, std::move(x), std::move(y));
+  f.fitPiecewiseLinear();
+  return f;
+}
+
+CoordinateFunction CoordinateFunction::sine(double amplitude, double omega, double phase, double offset) {
+  CoordinateFunction f(Kind::Sine);
+  f.parameters_ = {amplitude, omega, phase, offset};
+  return f;
+}
+
+CoordinateFunction CoordinateFunction::step(double x0, double x1, double y0, double y1) {
+  // Simbody's Function::Step refuses a zero-length transition the same way.
+  if (!(x0 != x1))
+    throw Error("a StepFunction's transition must have a length: it starts and ends at " + text::shortNumber(x0));
+  CoordinateFunction f(Kind::Step);
+  f.parameters_ = {x0, x1, y0, y1};
+  return f;
+}
+
+// OpenSim's PiecewiseLinearFunction::calcCoefficients: each segment's slope,
+// knot spacings floored at kTiny, the last knot taking the last segment's.
+void CoordinateFunction::fitPiecewiseLinear() {
+  const int n = static_cast<int>(x_.size());
+  b_.assign(n, 0.0);
+  c_.assign(n, 0.0);
+  d_.assign(n, 0.0);
+  for (int i = 0; i + 1 < n; ++i) b_[i] = (y_[i + 1] - y_[i]) / std::max(kTiny, x_[i + 1] - x_[i]);
+  b_[n - 1] = b_[n - 2];
 }
 
 // Forsythe, Malcolm & Moler's spline (SIMM's calc_spline_coefficients):
@@ -133,7 +171,28 @@ FunctionValue CoordinateFunction::evaluate(double x) const {
       const double s = parameters_[0];
       return {s * out.value, s * out.first, s * out.second, s * out.third};
     }
-    case Kind::SimmSpline: {
+    case Kind::Sine: {
+      const double a = parameters_[0], w = parameters_[1], theta = w * x + parameters_[2];
+      const double sn = std::sin(theta), cs = std::cos(theta);
+      return {a * sn + parameters_[3], a * w * cs, -a * w * w * sn, -a * w * w * w * cs};
+    }
+    case Kind::Step: {
+      const double x0 = parameters_[0], x1 = parameters_[1], y0 = parameters_[2], y1 = parameters_[3];
+      const double u = (x - x0) / (x1 - x0);
+      if (u <= 0.0) return {y0, 0.0, 0.0, 0.0};
+      if (u >= 1.0) return {y1, 0.0, 0.0, 0.0};
+      // s(u) = 10u^3 - 15u^4 + 6u^5 and its derivatives, by the chain rule
+      // through du/dx = 1 / (x1 - x0).
+      const double rise = y1 - y0, r = 1.0 / (x1 - x0);
+      const double s = u * u * u * (10.0 + u * (6.0 * u - 15.0));
+      const double s1 = 30.0 * u * u * (u - 1.0) * (u - 1.0);
+      const double s2 = 60.0 * u * (1.0 + u * (2.0 * u - 3.0));
+      const double s3 = 60.0 + 360.0 * u * (u - 1.0);
+      return {y0 + rise * s, rise * r * s1, rise * r * r * s2, rise * r * r * r * s3};
+    }
+    case Kind::SimmSpline:
+    case Kind::PiecewiseLinear: {
+      // A cubic per interval (PiecewiseLinear: c = d = 0).
       const int n = static_cast<int>(x_.size());
       // Outside the knots: the straight continuation of the end slopes.
       if (x < x_[0]) return {y_[0] + (x - x_[0]) * b_[0], b_[0], 0.0, 0.0};
@@ -167,6 +226,9 @@ const char* CoordinateFunction::openSimName(Kind kind) {
     case Kind::SimmSpline: return "SimmSpline";
     case Kind::Polynomial: return "PolynomialFunction";
     case Kind::Multiplier: return "MultiplierFunction";
+    case Kind::PiecewiseLinear: return "PiecewiseLinearFunction";
+    case Kind::Sine: return "Sine";
+    case Kind::Step: return "StepFunction";
   }
   return "";
 }

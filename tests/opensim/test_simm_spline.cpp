@@ -1,15 +1,19 @@
 // OpenSim's functions as predgait evaluates them, against values computed
 // by hand: SIMM's spline (not a natural spline: its end conditions match the
 // third derivative of the cubic through the four end knots), its linear
-// extrapolation, and Constant, LinearFunction, PolynomialFunction and
-// MultiplierFunction with their derivatives.
+// extrapolation, and Constant, LinearFunction, PolynomialFunction,
+// MultiplierFunction, PiecewiseLinearFunction, Sine and StepFunction; the
+// first, second and third derivatives of every kind against central
+// differences (the shared helper, numdiff).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "predgait/core/error.hpp"
 #include "predgait/multibody/coordinate_function.hpp"
+#include "predgait/numdiff/central_difference.hpp"
 
 using predgait::CoordinateFunction;
 
@@ -108,15 +112,111 @@ TEST(CoordinateFunctions, ConstantLinearPolynomialMultiplier) {
   EXPECT_FALSE(m == CoordinateFunction::multiplier(0.5, CoordinateFunction::polynomial({2.0, 0.0, -1.0, 4.5})));
 }
 
-TEST(CoordinateFunctions, DerivativesMatchCentralDifferences) {
-  const CoordinateFunction f =
-      CoordinateFunction::simmSpline({-2.0944, -1.5708, -1.0472, -0.5236, 0.0, 0.1745}, {0.01, 0.03, 0.02, 0.05, 0.06, 0.04});
-  const double h = 1e-6;
-  for (double x = -2.0; x < 0.17; x += 0.0731) {
-    const predgait::FunctionValue v = f.evaluate(x);
-    EXPECT_NEAR(v.first, (f.value(x + h) - f.value(x - h)) / (2 * h), 1e-7) << x;
-    EXPECT_NEAR(v.second, (f.evaluate(x + h).first - f.evaluate(x - h).first) / (2 * h), 1e-6) << x;
+TEST(PiecewiseLinearFunction, StraightLinesBetweenTheKnotsAndBeyondThem) {
+  // Through (0, 0), (1, 2), (3, 1): slopes 2 and -1/2; OpenSim continues
+  // with the end segments' slopes outside the knots.
+  const CoordinateFunction f = CoordinateFunction::piecewiseLinear({0, 1, 3}, {0, 2, 1});
+  expectValue(f, 0.5, 1.0, 2.0, 0.0, 1e-15);
+  expectValue(f, 2.0, 1.5, -0.5, 0.0, 1e-15);
+  expectValue(f, -1.0, -2.0, 2.0, 0.0, 1e-15);
+  expectValue(f, 4.0, 0.5, -0.5, 0.0, 1e-15);
+  // At a knot: its value, and the slope of the segment to the right (the
+  // last knot: of the last segment).
+  expectValue(f, 1.0, 2.0, -0.5, 0.0, 1e-15);
+  expectValue(f, 0.0, 0.0, 2.0, 0.0, 1e-15);
+  expectValue(f, 3.0, 1.0, -0.5, 0.0, 1e-15);
+  EXPECT_EQ(f.evaluate(2.0).third, 0.0);
+  EXPECT_THROW(CoordinateFunction::piecewiseLinear({0.0}, {1.0}), predgait::Error);
+  EXPECT_THROW(CoordinateFunction::piecewiseLinear({0.0, 1.0}, {1.0}), predgait::Error);
+  try {
+    CoordinateFunction::piecewiseLinear({0.0, 2.0, 1.0}, {1.0, 2.0, 3.0});
+    ADD_FAILURE() << "decreasing knots accepted";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("PiecewiseLinearFunction knots must not decrease"), std::string::npos)
+        << e.what();
   }
+  EXPECT_TRUE(f == CoordinateFunction::piecewiseLinear({0, 1, 3}, {0, 2, 1}));
+  EXPECT_FALSE(f == CoordinateFunction::simmSpline({0, 1, 3}, {0, 2, 1}));
+}
+
+TEST(Sine, AmplitudeOmegaPhaseOffset) {
+  // y = 0.2 sin(3x + 0.5) + 0.1 at x = 0.4: the angle is 1.7.
+  const CoordinateFunction f = CoordinateFunction::sine(0.2, 3.0, 0.5, 0.1);
+  const double s = std::sin(1.7), c = std::cos(1.7);
+  expectValue(f, 0.4, 0.2 * s + 0.1, 0.6 * c, -1.8 * s, 1e-15);
+  EXPECT_NEAR(f.evaluate(0.4).third, -5.4 * c, 1e-14);
+  EXPECT_EQ(f.parameters(), (std::vector<double>{0.2, 3.0, 0.5, 0.1}));
+}
+
+TEST(StepFunction, SimbodysSmoothStep) {
+  // From 0.1 at x <= 0.2 to -0.3 at x >= 0.6. Halfway s(1/2) = 1/2,
+  // s'(1/2) = 30/16, s''(1/2) = 0, s'''(1/2) = 60 - 90 = -30; a quarter of
+  // the way s(1/4) = 10/64 - 15/256 + 6/1024 = 106/1024.
+  const CoordinateFunction f = CoordinateFunction::step(0.2, 0.6, 0.1, -0.3);
+  const double rise = -0.4, width = 0.4;
+  expectValue(f, 0.4, -0.1, rise * 30.0 / 16.0 / width, 0.0, 1e-14);
+  EXPECT_NEAR(f.evaluate(0.4).third, rise * -30.0 / (width * width * width), 1e-12);
+  EXPECT_NEAR(f.value(0.3), 0.1 + rise * 106.0 / 1024.0, 1e-15);
+  expectValue(f, 0.2, 0.1, 0.0, 0.0, 0.0);
+  expectValue(f, -5.0, 0.1, 0.0, 0.0, 0.0);
+  expectValue(f, 0.6, -0.3, 0.0, 0.0, 0.0);
+  expectValue(f, 7.0, -0.3, 0.0, 0.0, 0.0);
+  // A transition that runs backwards: y0 holds above x0.
+  const CoordinateFunction back = CoordinateFunction::step(0.0, -1.0, 0.05, 0.02);
+  expectValue(back, 1.0, 0.05, 0.0, 0.0, 0.0);
+  expectValue(back, -2.0, 0.02, 0.0, 0.0, 0.0);
+  EXPECT_NEAR(back.value(-0.5), 0.035, 1e-15);
+  EXPECT_NEAR(back.evaluate(-0.5).first, -0.03 * 30.0 / 16.0 / -1.0, 1e-15);
+  try {
+    CoordinateFunction::step(0.5, 0.5, 0.0, 1.0);
+    ADD_FAILURE() << "a step of no length accepted";
+  } catch (const predgait::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("transition must have a length"), std::string::npos) << e.what();
+  }
+}
+
+// d/dx of each of value, first and second derivative against the next, by
+// the shared central-difference helper, at points away from where a
+// derivative jumps (a PiecewiseLinear's knots, a Step's ends).
+void expectExactDerivatives(const std::string& name, const CoordinateFunction& f, const std::vector<double>& xs) {
+  using Eigen::VectorXd;
+  auto column = [&f](int order) {
+    return [&f, order](const VectorXd& x) {
+      const predgait::FunctionValue v = f.evaluate(x[0]);
+      const double values[] = {v.value, v.first, v.second};
+      return VectorXd::Constant(1, values[order]);
+    };
+  };
+  for (double x : xs) {
+    const predgait::FunctionValue v = f.evaluate(x);
+    const double exact[] = {v.first, v.second, v.third};
+    for (int order = 0; order < 3; ++order) {
+      const auto check = predgait::numdiff::checkJacobian(column(order), VectorXd::Constant(1, x),
+                                                          Eigen::MatrixXd::Constant(1, 1, exact[order]));
+      EXPECT_LT(check.maxError, 1e-6) << name << " at x = " << x << ", derivative " << order + 1 << ": "
+                                      << check.describe();
+    }
+  }
+}
+
+TEST(CoordinateFunctions, DerivativesMatchCentralDifferences) {
+  std::vector<double> xs;
+  for (double x = -2.47; x < 0.5; x += 0.0731) xs.push_back(x);
+  const CoordinateFunction spline = CoordinateFunction::simmSpline({-2.0944, -1.5708, -1.0472, -0.5236, 0.0, 0.1745},
+                                                                   {0.01, 0.03, 0.02, 0.05, 0.06, 0.04});
+  expectExactDerivatives("SimmSpline", spline, xs);
+  expectExactDerivatives("Constant", CoordinateFunction::constant(0.3), xs);
+  expectExactDerivatives("LinearFunction", CoordinateFunction::linear(-1.0, 0.25), xs);
+  expectExactDerivatives("PolynomialFunction", CoordinateFunction::polynomial({2.0, 0.0, -1.0, 4.0}), xs);
+  expectExactDerivatives("MultiplierFunction", CoordinateFunction::multiplier(-0.7, spline), xs);
+  // No x above comes within 3e-3 of a knot or a step's end.
+  expectExactDerivatives("PiecewiseLinearFunction",
+                         CoordinateFunction::piecewiseLinear({-2.01, -1.51, -0.76, -0.26, 0.24}, {0.0, 0.03, -0.01, 0.02, 0.02}),
+                         xs);
+  expectExactDerivatives("Sine", CoordinateFunction::sine(0.004, 2.0, 0.3, -0.001), xs);
+  expectExactDerivatives("Sine (steep)", CoordinateFunction::sine(0.5, 7.0, -1.0, 0.2), xs);
+  expectExactDerivatives("StepFunction", CoordinateFunction::step(-1.5, -0.5, 0.002, -0.004), xs);
+  expectExactDerivatives("StepFunction (backwards)", CoordinateFunction::step(0.0, -1.0, 0.05, 0.02), xs);
 }
 
 }  // namespace
