@@ -178,9 +178,27 @@ private:
              << "</coefficients></PolynomialFunction>\n";
         return;
       case Kind::SimmSpline:
-        out_ << indent << "<SimmSpline name=\"function\"><x>" << numbers(f.knotsX()) << "</x><y>" << numbers(f.knotsY())
-             << "</y></SimmSpline>\n";
+      case Kind::PiecewiseLinear: {
+        const char* type = CoordinateFunction::openSimName(f.kind());
+        out_ << indent << "<" << type << " name=\"function\"><x>" << numbers(f.knotsX()) << "</x><y>"
+             << numbers(f.knotsY()) << "</y></" << type << ">\n";
         return;
+      }
+      case Kind::Sine: {
+        const std::vector<double>& p = f.parameters();
+        out_ << indent << "<Sine name=\"function\"><amplitude>" << formatNumber(p[0]) << "</amplitude><omega>"
+             << formatNumber(p[1]) << "</omega><phase>" << formatNumber(p[2]) << "</phase><offset>" << formatNumber(p[3])
+             << "</offset></Sine>\n";
+        return;
+      }
+      case Kind::Step: {
+        const std::vector<double>& p = f.parameters();
+        out_ << indent << "<StepFunction name=\"function\"><transition_start_time>" << formatNumber(p[0])
+             << "</transition_start_time><transition_end_time>" << formatNumber(p[1])
+             << "</transition_end_time><start_value>" << formatNumber(p[2]) << "</start_value><end_value>"
+             << formatNumber(p[3]) << "</end_value></StepFunction>\n";
+        return;
+      }
       case Kind::Multiplier:
         out_ << indent << "<MultiplierFunction name=\"function\">\n";
         writeFunction(*f.inner(), indent + "  ");
@@ -386,11 +404,15 @@ private:
         if (p.empty()) return CoordinateFunction::constant(offset);
         p.back() += offset;
         return CoordinateFunction::polynomial(p);
-      case Kind::SimmSpline: {
+      case Kind::SimmSpline:
+      case Kind::PiecewiseLinear: {
         std::vector<double> y = f.knotsY();
         for (double& v : y) v += offset;
-        return CoordinateFunction::simmSpline(f.knotsX(), y);
+        return f.kind() == Kind::SimmSpline ? CoordinateFunction::simmSpline(f.knotsX(), y)
+                                            : CoordinateFunction::piecewiseLinear(f.knotsX(), y);
       }
+      case Kind::Sine: return CoordinateFunction::sine(p[0], p[1], p[2], p[3] + offset);
+      case Kind::Step: return CoordinateFunction::step(p[0], p[1], p[2] + offset, p[3] + offset);
       case Kind::Multiplier: return std::nullopt;
     }
     return std::nullopt;

@@ -51,12 +51,31 @@ CoordinateFunction Importer::function(const XMLElement* f, const std::string& ow
       const XMLElement* p = child(f, "coefficients");
       return CoordinateFunction::polynomial(p ? numbers(p) : std::vector<double>{});
     }
-    if (tag == "SimmSpline") {
+    if (tag == "SimmSpline" || tag == "PiecewiseLinearFunction" || tag == "PiecewiseConstantFunction") {
       const XMLElement* x = child(f, "x");
       const XMLElement* y = child(f, "y");
-      return CoordinateFunction::simmSpline(x ? numbers(x) : std::vector<double>{},
-                                            y ? numbers(y) : std::vector<double>{});
+      std::vector<double> xs = x ? numbers(x) : std::vector<double>{}, ys = y ? numbers(y) : std::vector<double>{};
+      if (tag == "SimmSpline") return CoordinateFunction::simmSpline(std::move(xs), std::move(ys));
+      if (tag == "PiecewiseLinearFunction") return CoordinateFunction::piecewiseLinear(std::move(xs), std::move(ys));
+      // OpenSim's PiecewiseConstantFunction jumps from one y to the next at
+      // each x and reports a derivative of 0 everywhere, the jumps included:
+      // a coordinate would move the axis in jumps no derivative sees. Only a
+      // constant one (all y equal) is a function predgait can optimise over.
+      if (ys.empty()) fail(f, owner, "PiecewiseConstantFunction: no <y> values");
+      if (std::all_of(ys.begin(), ys.end(), [&](double v) { return v == ys[0]; }))
+        return CoordinateFunction::constant(ys[0]);
+      fail(f, owner,
+           "not supported: a PiecewiseConstantFunction whose values differ jumps at its steps, where it has no "
+           "derivative (OpenSim reports 0 there), and predgait's optimisation needs exact gradients; use a "
+           "StepFunction (a smooth step) or a PiecewiseLinearFunction");
     }
+    if (tag == "Sine")
+      return CoordinateFunction::sine(numberOr(f, "amplitude", 1.0), numberOr(f, "omega", 1.0),
+                                      numberOr(f, "phase", 0.0), numberOr(f, "offset", 0.0));
+    if (tag == "StepFunction")
+      return CoordinateFunction::step(numberOr(f, "transition_start_time", 0.99),
+                                      numberOr(f, "transition_end_time", 1.01), numberOr(f, "start_value", 0.0),
+                                      numberOr(f, "end_value", 1.0));
     if (tag == "MultiplierFunction") {
       const XMLElement* inner = functionProperty(f, "function");
       if (!inner) fail(f, owner, "MultiplierFunction holds no function");
@@ -69,7 +88,8 @@ CoordinateFunction Importer::function(const XMLElement* f, const std::string& ow
   }
   fail(f, owner,
        "not supported: function type " + std::string(tag) +
-           " (predgait reads Constant, LinearFunction, SimmSpline, PolynomialFunction and MultiplierFunction)");
+           " (predgait reads Constant, LinearFunction, SimmSpline, PolynomialFunction, MultiplierFunction, "
+           "PiecewiseLinearFunction, Sine, StepFunction, and a PiecewiseConstantFunction of one value)");
 }
 
 // slope and intercept of an affine function; nothing for a nonlinear one.
@@ -90,6 +110,17 @@ std::optional<std::pair<double, double>> Importer::affine(const CoordinateFuncti
       const double s = f.parameters()[0];
       return std::make_pair(s * inner->first, s * inner->second);
     }
+    case CoordinateFunction::Kind::PiecewiseLinear: {
+      // Knots on one line (every segment of the same slope): that line,
+      // since the function continues beyond its ends with the end slopes.
+      const std::vector<double>& x = f.knotsX();
+      const double slope = f.evaluate(x[0]).first;
+      for (double knot : x)
+        if (std::abs(f.evaluate(knot).first - slope) > 1e-12 * std::max(1.0, std::abs(slope))) return std::nullopt;
+      return std::make_pair(slope, f.value(x[0]) - slope * x[0]);
+    }
+    case CoordinateFunction::Kind::Sine:
+    case CoordinateFunction::Kind::Step:
     case CoordinateFunction::Kind::SimmSpline: return std::nullopt;
   }
   return std::nullopt;

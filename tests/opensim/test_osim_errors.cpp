@@ -37,7 +37,11 @@ const BadOsim kBadFiles[] = {
     {"unsupported_force", "PointActuator name=\"pusher\"", "not supported"},
     {"constraint", "WeldConstraint name=\"fix\"", "not supported: predgait models have no kinematic constraints"},
     {"unsupported_path_point", "CustomPathPoint name=\"vasti-P3\"", "not supported"},
-    {"unsupported_function", "MovingPathPoint name=\"vasti-P2\"", "not supported: function type PiecewiseLinearFunction"},
+    {"unsupported_function", "MovingPathPoint name=\"vasti-P2\"", "not supported: function type ExpressionBasedFunction"},
+    {"piecewise_constant", "CustomJoint name=\"knee\"",
+     "not supported: a PiecewiseConstantFunction whose values differ jumps at its steps, where it has no derivative"},
+    {"step_no_transition", "CustomJoint name=\"knee\"",
+     "StepFunction: a StepFunction's transition must have a length: it starts and ends at -1.5"},
     {"spline_lengths", "MovingPathPoint name=\"vasti-P2\"", "as many y values as x values"},
     {"wrap_torus", "DeGrooteFregly2016Muscle name=\"vasti\"",
      "not supported: the path wraps over WrapTorus \"knee_cap\" (line 18); predgait wraps over WrapCylinder, "
