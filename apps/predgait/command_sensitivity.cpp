@@ -16,7 +16,7 @@ int runSensitivity(const Args& given) {
   Args args = given;
   const char* usage =
       "usage: predgait sensitivity RESULT_DIR [--parameters FILE] [--metrics A,B,...] [--out DIR]\n"
-      "                            [--validate N|all] [--validation-step S]\n"
+      "                            [--validate N|all] [--validation-step S] [--validation-tol X]\n"
       "       predgait sensitivity RESULT_DIR --list-parameters\n";
   if (printedHelp(args, usage,
                   "  At a converged solution, the derivatives of the optimal objective (envelope theorem) and of the\n"
@@ -24,7 +24,8 @@ int runSensitivity(const Args& given) {
                   "  reconstructed number of the model and problem (default), or those a parameter file names.\n"
                   "  Writes sensitivity.json, sensitivity.md and sensitivity.svg into DIR (default\n"
                   "  RESULT_DIR/sensitivity). --validate re-solves the N parameters with the largest objective\n"
-                  "  elasticities (or all) at +-S (default 0.02) from the solution and compares.\n"))
+                  "  elasticities (or all) at +-S (default 0.02) from the solution and compares (--validation-tol:\n"
+                  "  Ipopt's tol for those re-solves; default the problem's).\n"))
     return 0;
   const std::optional<std::string> parameterFile = takeOption(args, "--parameters");
   const std::optional<std::string> metricList = takeOption(args, "--metrics");
@@ -80,11 +81,18 @@ int runSensitivity(const Args& given) {
   std::cout << report.parameters.size() << " parameters in " << report.seconds << " s (" << untrusted
             << " flagged untrusted); KKT inertia " << (report.kkt.inertiaAsExpected ? "as expected" : "NOT as expected")
             << "; wrote " << folder << "/sensitivity.json, sensitivity.md and sensitivity.svg\n";
-  int failing = 0;
-  for (const sensitivity::ValidationRun& v : validation) failing += !sensitivity::judge(v, report).allHold();
+  int holding = 0, explained = 0, objectiveHolds = 0;
+  for (const sensitivity::ValidationRun& v : validation) {
+    const sensitivity::ValidationVerdict verdict = sensitivity::judge(v, report);
+    holding += verdict.allHold();
+    explained += !verdict.allHold() && verdict.accountedFor();
+    objectiveHolds += verdict.objectiveHolds;
+  }
   if (!validation.empty())
-    std::cout << "validation: " << validation.size() - failing << " of " << validation.size()
-              << " parameters within 5 % (objective) and 20 % (metrics)\n";
+    std::cout << "validation: " << objectiveHolds << " of " << validation.size()
+              << " objective derivatives within 5 %; " << holding << " parameters with every metric within 20 %, "
+              << explained << " more with the reason stated, " << validation.size() - holding - explained
+              << " unexplained (sensitivity.md)\n";
   return 0;
 }
 

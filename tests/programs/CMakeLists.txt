@@ -31,7 +31,7 @@ foreach(example tinamou_run tinamou_walk tinamou_run_simple tinamou_max_speed co
   predgait_program_test(example_${example} programs 300)
 endforeach()
 foreach(command info fit_muscles solve_biped3d_walk solve_moco_2d_walk solve_predsim_falisse2022_walk
-                check_derivatives study convert_osim_to_urdf convert_urdf_to_osim view compare)
+                check_derivatives study convert_osim_to_urdf convert_urdf_to_osim view compare sensitivity)
   predgait_program_test(predgait_${command} programs 300)
 endforeach()
 # README's study: all 13 runs of the tail tests on the tiny mesh, two at a

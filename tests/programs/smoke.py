@@ -551,6 +551,37 @@ def predgait_view(ctx):
     ctx.run("predgait", ["view", ctx.path("no_such_folder")], 1)
 
 
+@case("predgait_sensitivity")
+def predgait_sensitivity(ctx):
+    # A converged solve (the planar walker on 4 intervals, solved tightly).
+    out = ctx.path("out")
+    ctx.run("predgait", ["solve", planar_problem(ctx, mesh={"intervals": 4}, ipopt={"tol": 1e-8}), "--out", out], 0)
+    params = ctx.path("params.json")
+    with open(params, "w") as f:
+        json.dump({"parameters": ["link.pelvis.mass", "problem.speed"],
+                   "groups": [{"name": "legs", "parameters": ["link.femur_*.mass", "link.tibia_*.mass"]}],
+                   "metrics": ["stride_length", "peak_vertical_grf_bw"]}, f)
+    stdout = ctx.run("predgait", ["sensitivity", out, "--parameters", params, "--validate", "1", "--out", ctx.path("s")], 0)
+    check("3 parameters" in stdout and "wrote " + ctx.path("s") + "/sensitivity.json" in stdout, stdout)
+    check("validation: " in stdout, "no validation line: " + stdout)
+    s = read_json(ctx.path("s", "sensitivity.json"))
+    check([p["name"] for p in s["parameters"]].count("legs") == 1, "no group 'legs'")
+    check(s["kkt"]["inertia_as_expected"], "KKT inertia %r" % s["kkt"]["inertia"])
+    check(set(s["metrics"]) == {"stride_length", "peak_vertical_grf_bw"}, "metrics %r" % list(s["metrics"]))
+    check(len(s["validation"]) == 1, "validation runs: %d" % len(s["validation"]))
+    contains(ctx.path("s", "sensitivity.md"), "| rank | parameter |", "legs")
+    contains(ctx.path("s", "sensitivity.svg"), "<svg")
+    listed = ctx.run("predgait", ["sensitivity", out, "--list-parameters"], 0)
+    check("link.femur_r.mass" in listed and "(and link.femur_l.mass)" in listed, "--list-parameters: " + listed[:300])
+    # The default folder is inside the results folder; a non-converged one is refused.
+    ctx.run("predgait", ["sensitivity", out, "--parameters", params], 0)
+    read_json(os.path.join(out, "sensitivity", "sensitivity.json"))
+    loose = ctx.path("loose")
+    ctx.run("predgait", ["solve", planar_problem(ctx), "--out", loose], 1)
+    ctx.run("predgait", ["sensitivity", loose], 1)
+    ctx.run("predgait", ["sensitivity"], 2)
+
+
 @case("predgait_compare")
 def predgait_compare(ctx):
     out = ctx.path("out")
