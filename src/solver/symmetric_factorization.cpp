@@ -14,6 +14,7 @@ constexpr int kUseCommWorld = -987654;
 constexpr int kInitialize = -1, kTerminate = -2, kAnalyseAndFactorize = 4, kSolve = 3;
 constexpr int kSymmetricIndefinite = 2;
 constexpr int kMaximumRelaxation = 6400;  // percent
+constexpr double kPivotTolerance = 1e-6;
 // Fortran's 1-based ICNTL(i), INFOG(i).
 int& icntl(DMUMPS_STRUC_C& id, int i) { return id.icntl[i - 1]; }
 int infog(const DMUMPS_STRUC_C& id, int i) { return id.infog[i - 1]; }
@@ -78,6 +79,12 @@ void SymmetricFactorization::factorize(int n, const std::vector<int>& rows, cons
   m.id.a = m.a.data();
   m.quiet();
   icntl(m.id, 24) = 1;  // detect null pivots, so that a singular matrix shows in the inertia
+  // Ipopt's pivot tolerance (its mumps_pivtol): MUMPS's default for
+  // indefinite matrices, 0.01, delays so many pivots on a gait KKT matrix
+  // that the factorisation took 7x longer (33 s against 4.5 s on the
+  // 10-interval tinamou run: docs/performance.md,
+  // "Sensitivities"); the solve's refinement and residual check stay.
+  m.id.cntl[0] = kPivotTolerance;
   // Workspace relaxation (percent over the analysis's estimate): pivoting
   // on an indefinite matrix can need more, which MUMPS says with INFOG(1)
   // -8 or -9; then again with twice as much, as Ipopt does.
