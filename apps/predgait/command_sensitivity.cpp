@@ -39,6 +39,8 @@ int runSensitivity(const Args& given) {
   if (validate) validateCount = *validate == "all" ? -1 : parsePositiveInt(*validate, "--validate");
   const double step = validationStep ? parsePositiveDouble(*validationStep, "--validation-step") : 0.02;
 
+  const std::string folder = out ? *out : (std::filesystem::path(args[0]) / "sensitivity").string();
+  if (!list) sensitivity::checkSensitivityDestination(folder);  // before any work
   sensitivity::SensitivityAnalysis analysis(args[0], &std::cerr);
   if (list) {
     for (const sensitivity::ModelParameter& p : analysis.catalog())
@@ -74,7 +76,6 @@ int runSensitivity(const Args& given) {
           analysis.validate(p, report, step, validationTol ? parsePositiveDouble(*validationTol, "--validation-tol") : 0.0));
     }
   }
-  const std::string folder = out ? *out : (std::filesystem::path(args[0]) / "sensitivity").string();
   sensitivity::writeSensitivityReport(report, validation, folder);
   int untrusted = 0;
   for (const sensitivity::ParameterSensitivity& p : report.parameters) untrusted += !p.untrusted.empty();

@@ -7,9 +7,12 @@
 #include <numeric>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "predgait/core/atomic_file.hpp"
+#include "predgait/core/error.hpp"
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/io/svg_plot.hpp"
 
@@ -84,9 +87,24 @@ std::vector<int> rankedByObjective(const SensitivityReport& report) {
   return order;
 }
 
+void checkSensitivityDestination(const std::string& destination) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(destination, ec)) return;
+  if (!fs::is_directory(destination, ec) || !fs::exists(fs::path(destination) / "sensitivity.json", ec))
+    throw Error(destination + ": exists and is not the folder of an earlier sensitivity analysis (no sensitivity.json); "
+                "choose another --out");
+}
+
 void writeSensitivityReport(const SensitivityReport& r, const std::vector<ValidationRun>& validation,
-                            const std::string& folder) {
-  std::filesystem::create_directories(folder);
+                            const std::string& destination) {
+  checkSensitivityDestination(destination);
+  // Written whole into a staging folder beside the destination, then put in
+  // its place: the folder holds one analysis's three files or is untouched.
+  namespace fs = std::filesystem;
+  const std::string folder = destination + ".tmp-" + std::to_string(::getpid());
+  fs::remove_all(folder);
+  fs::create_directories(folder);
   const std::vector<int> order = rankedByObjective(r);
 
   nlohmann::json j;
@@ -229,6 +247,11 @@ void writeSensitivityReport(const SensitivityReport& r, const std::vector<Valida
       chart.values(c, 1 + k) = std::isfinite(p.metricElasticities[k]) ? p.metricElasticities[k] : 0.0;
   }
   writeFileAtomically(folder + "/sensitivity.svg", svg::renderBarChart(chart, 1200, 520));
+  std::error_code ec;
+  const std::string previous = destination + ".old-" + std::to_string(::getpid());
+  if (fs::exists(destination, ec)) fs::rename(destination, previous);
+  fs::rename(folder, destination);
+  fs::remove_all(previous, ec);
 }
 
 }  // namespace predgait::sensitivity

@@ -579,6 +579,9 @@ def predgait_sensitivity(ctx):
     loose = ctx.path("loose")
     ctx.run("predgait", ["solve", planar_problem(ctx), "--out", loose], 1)
     ctx.run("predgait", ["sensitivity", loose], 1)
+    # Never replaces a folder that is not an earlier analysis (here: the results folder itself).
+    err = ctx.run("predgait", ["sensitivity", out, "--parameters", params, "--out", out], 1)
+    read_json(os.path.join(out, "summary.json"))
     ctx.run("predgait", ["sensitivity"], 2)
 
 

@@ -2,7 +2,8 @@
 // The files `predgait sensitivity` writes (docs/sensitivity.md):
 // sensitivity.json (everything), sensitivity.md (the ranked table) and
 // sensitivity.svg (the largest elasticities of the optimal objective and
-// of the first metrics, as bars), each written atomically.
+// of the first metrics, as bars), written into a staging folder that then
+// replaces the destination whole.
 #include <string>
 #include <vector>
 
@@ -34,7 +35,12 @@ ValidationVerdict judge(const ValidationRun& run, const SensitivityReport& repor
 /// The parameters' indices in `report`, by |objective elasticity|, largest first.
 std::vector<int> rankedByObjective(const SensitivityReport& report);
 
+/// Throws predgait::Error unless `destination` is absent or the folder of an
+/// earlier analysis (it holds sensitivity.json): a results folder or any
+/// other folder given as --out is never replaced.
+void checkSensitivityDestination(const std::string& destination);
+
 void writeSensitivityReport(const SensitivityReport& report, const std::vector<ValidationRun>& validation,
-                            const std::string& folder);
+                            const std::string& destination);
 
 }  // namespace predgait::sensitivity

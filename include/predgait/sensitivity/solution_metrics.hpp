@@ -13,9 +13,10 @@ namespace predgait::sensitivity {
 struct MetricDefinition {
   std::string name;  ///< summary.json's key, or "amplitude.<coordinate>", "angular_momentum_peak_<x|y|z>"
   std::string unit;
-  /// The metric counts mesh nodes (the duty factor: nodes in stance; the
-  /// MTP share: at the mid-stance node), so it is piecewise constant in the
-  /// solution: its derivative is zero between jumps and says nothing of them.
+  /// The metric depends on which mesh nodes something holds at (the duty
+  /// factor counts the nodes in stance, piecewise constant; the MTP share is
+  /// read at the mid-stance node, which jumps): its derivative says nothing
+  /// of the jumps.
   bool discrete = false;
 };
 
