@@ -27,6 +27,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A solved KKT system whose residual exceeds this (relative to its
 // right-hand side) after MUMPS's refinement is reported ill-conditioned.
 constexpr double kKktResidualTolerance = 1e-8;
+// Refinement steps at most, and the residual they aim for.
+constexpr int kRefinementSteps = 10;
+constexpr double kKktResidualTarget = 1e-12;
 // Slacks are kept off zero by this much (scaled units) in the barrier's Σ.
 constexpr double kTinySlack = 1e-300;
 // Inequality rows whose multiplier is below this fraction of their slack
@@ -466,7 +469,18 @@ SensitivityReport SensitivityAnalysis::analyse(const std::vector<ModelParameter>
       if (rowIndex[i] >= 0) rhs(rowIndex[i], 0) = -(dg[i] - db[i] + jFixed[i]) / r[i];
     Eigen::MatrixXd sol = rhs;
     factorization.solve(sol);
-    const double kktResidual = (kkt.times(sol.col(0)) - rhs.col(0)).norm() / std::max(1e-300, rhs.col(0).norm());
+    // Iterative refinement against the exact matrix: the factorisation's
+    // small pivot tolerance (Ipopt's) trades accuracy for speed.
+    const double rhsNorm = std::max(1e-300, rhs.col(0).norm());
+    double kktResidual = (kkt.times(sol.col(0)) - rhs.col(0)).norm() / rhsNorm;
+    for (int step = 0; step < kRefinementSteps && kktResidual > kKktResidualTarget; ++step) {
+      Eigen::MatrixXd correction = rhs - kkt.times(sol.col(0));
+      factorization.solve(correction);
+      sol += correction;
+      const double before = kktResidual;
+      kktResidual = (kkt.times(sol.col(0)) - rhs.col(0)).norm() / rhsNorm;
+      if (!(kktResidual < 0.5 * before)) break;  // stagnated
+    }
     if (!(kktResidual <= kKktResidualTolerance))
       ps.untrusted.push_back("ill-conditioned KKT system (relative residual " + std::to_string(kktResidual) + ")");
     if (!rep.kkt.inertiaAsExpected) ps.untrusted.push_back("the KKT matrix's inertia is not that of a strict local minimum");
