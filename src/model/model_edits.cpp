@@ -327,12 +327,16 @@ public:
   void operator()(const ShiftCenterOfMassEdit& e) {
     if (!finite(e.fraction)) fail("fraction must be a finite number");
     if (e.direction && !(e.direction->allFinite() && e.direction->norm() > 0.0)) fail("direction must be a non-zero vector");
+    const std::set<std::string> named(e.links.names.begin(), e.links.names.end());
     for (const std::string& n : expand(s_.links, e.links, "link")) {
       LinkSpec& l = massive(n);
       const double distance = l.centerOfMass.norm();
       if (!e.direction && distance == 0.0)
         fail("link " + inQuotes(n) + " has its COM at its origin: give a direction");
-      const Eigen::Vector3d d = e.direction ? e.direction->normalized() : Eigen::Vector3d(l.centerOfMass / distance);
+      Eigen::Vector3d d = e.direction ? e.direction->normalized() : Eigen::Vector3d(l.centerOfMass / distance);
+      // A partner moves along the mirror image of the direction given
+      // (points (x, y, z) and (x, y, -z) are mirror images across the sides).
+      if (e.direction && !named.count(n)) d.z() = -d.z();
       l.centerOfMass += e.fraction * distance * d;
     }
   }

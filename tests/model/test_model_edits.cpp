@@ -328,6 +328,16 @@ TEST(ModelEdits, ShiftCenterOfMass) {
   EXPECT_EQ(s.findLink("pelvis")->inertia, tailed().findLink("pelvis")->inertia);
 }
 
+// With both sides, the partner moves along the mirror image of the given
+// direction: a lateral shift of the right thigh's COM is a lateral shift of
+// the left's the other way, so the pair stays mirror images.
+TEST(ModelEdits, ShiftCenterOfMassOfBothSidesMirrorsTheDirection) {
+  ModelSpec s = tailed();
+  applyModelEdits(s, {edit(ShiftCenterOfMassEdit{names({"thigh_r"}, true), 0.1, Eigen::Vector3d(0, 0, 1)})});
+  EXPECT_LT((s.findLink("thigh_r")->centerOfMass - Eigen::Vector3d(0, -0.15, 0.015)).norm(), 1e-15);
+  EXPECT_LT((s.findLink("thigh_l")->centerOfMass - Eigen::Vector3d(0, -0.15, -0.015)).norm(), 1e-15);
+}
+
 TEST(ModelEdits, LockCoordinatesGivesProblemBoundsInsideTheRange) {
   ModelSpec s = tailed();
   const double deg = M_PI / 180.0;
