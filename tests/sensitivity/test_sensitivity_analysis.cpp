@@ -2,8 +2,9 @@
 // 6 intervals, solved tightly): its KKT matrix has the inertia of a strict
 // local minimum; for the ten parameters with the largest objective
 // elasticities, the predicted derivatives against warm-started re-solves at
-// ±2 % (the objective within 5 %, the metrics within 20 %, or the reason
-// stated); and the folders it refuses before any work.
+// ±2 % (re-solved to tol 1e-7: half the time of the nominal's 1e-9; the
+// objective within 5 %, the metrics within 20 %, or the reason stated); and
+// the folders it refuses before any work.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -79,7 +80,7 @@ TEST_F(SensitivityFixture, PredictionsMatchWarmStartedResolvesAtTwoPercent) {
   std::vector<sens::ValidationRun> runs;
   int objectiveHolds = 0;
   for (int k = 0; k < 10; ++k) {
-    runs.push_back(analysis.validate(parameters[order[k]], report, 0.02));
+    runs.push_back(analysis.validate(parameters[order[k]], report, 0.02, 1e-7));
     const sens::ValidationVerdict v = sens::judge(runs.back(), report);
     objectiveHolds += v.objectiveHolds;
     EXPECT_TRUE(v.accountedFor()) << runs.back().parameter << ": objective error " << v.objectiveError
