@@ -6,14 +6,14 @@
 //   the optimal objective:  dΦ*/ds = ∂L/∂s  (the envelope theorem; L the
 //       Lagrangian with the active bounds, no re-solve);
 //   the optimal solution:   [H  J_Aᵀ; J_A  0] [dz; dλ_A] = -[∂∇L/∂s; ∂c_A/∂s]
-//       over the free variables (those at an active bound held on it), with
-//       H the exact Hessian of the Lagrangian and J_A the active rows'
-//       Jacobian, factorised once (its inertia checked) and solved once per
-//       parameter;
+//       in the barrier form Ipopt ended on (H + Σ, the coupled inequality
+//       rows with -slack/|λ|), with H the transcription's Hessian of the
+//       Lagrangian and J_A the coupled rows' Jacobian, factorised once (its
+//       inertia checked) and solved once per parameter;
 //   every metric m:         dm/ds, along the solution's tangent.
 //
 // The parameter derivatives of the residuals (∂L, ∂∇L, ∂c) are central
-// differences of the exact residuals in s; all else is exact.
+// differences of the exact residuals in s; docs/sensitivity.md has the rest.
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -41,14 +41,14 @@ struct SensitivityOptions {
 /// The KKT system at the solution.
 struct KktSummary {
   int variables = 0;
-  int heldVariables = 0;       ///< fixed or at an active bound
+  int heldVariables = 0;       ///< fixed (equal bounds): they move with their value
   int constraints = 0;
-  int activeConstraints = 0;   ///< equalities and active inequalities
-  int activeInequalities = 0;
+  int activeConstraints = 0;   ///< rows in the KKT system: equalities and the coupled inequalities
+  int activeInequalities = 0;  ///< the coupled inequalities (multiplier above 1e-8 of the slack)
   int weaklyActive = 0;        ///< bounds and inequalities with slack and multiplier both small
   solver::Inertia inertia;
-  /// The inertia of a strict local minimum with independent active
-  /// constraints: (free variables, active constraints, 0).
+  /// The inertia of a strict local minimum of the barrier problem with
+  /// independent constraints: (free variables, coupled rows, 0).
   bool inertiaAsExpected = false;
   double largestStationarityResidual = 0.0;  ///< ‖∇L‖∞ over the free variables, NLP (scaled) units
   double factorSeconds = 0.0;
