@@ -27,7 +27,7 @@ std::vector<int> mirrorPartners(const std::vector<Spec>& specs, const std::strin
   const std::vector<std::string> names = namesOf(specs);
   std::vector<int> out;
   for (const Spec& s : specs) {
-    const std::string partner = s.mirror ? *s.mirror : mirroredName(s.name);
+    const std::string partner = partnerName(s);
     const int index = findByName(names, partner);
     if (index < 0)
       throw InputError(s.where, element + " name=\"" + s.name + "\"",

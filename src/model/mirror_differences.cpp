@@ -70,7 +70,7 @@ const T* byName(const std::vector<T>& items, const std::string& name) {
 // when it is another element reported from this side (right, or the first).
 template <class T>
 const T* partnerToReport(const std::vector<T>& items, const T& item) {
-  const std::string name = item.mirror ? *item.mirror : mirroredName(item.name);
+  const std::string name = partnerName(item);
   if (name == item.name) return nullptr;
   const T* other = byName(items, name);
   if (!other) return nullptr;

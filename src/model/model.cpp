@@ -183,22 +183,22 @@ void Model::buildMirrorMap() {
     Coordinate& c = coordinates_[i];
     const CoordinateSpec* cs = s.findCoordinate(c.name);
     const std::string element = coordinateElement(c.name);
-    const std::string partnerName = cs->mirror ? *cs->mirror : mirroredName(c.name);
-    const int partner = findCoordinate(partnerName);
+    const std::string partnerLabel = partnerName(*cs);
+    const int partner = findCoordinate(partnerLabel);
     // OpenSim files have no mirror property: the names pair the sides.
     if (partner < 0 && s.openSim)
       throw InputError(cs->where, element,
                        "has no mirror partner: predgait pairs an OpenSim model's left and right coordinates by their "
-                       "names (_l and _r endings), and the model has no coordinate \"" + partnerName +
+                       "names (_l and _r endings), and the model has no coordinate \"" + partnerLabel +
                            "\"; give the other side that coordinate, remove this one's leg with a remove_links model "
                            "edit (docs/model-edits.md), or convert the model (predgait convert) and name its partner "
                            "with mirror=\"...\" on a <predgait:coordinate> element");
     if (partner < 0)
       throw InputError(cs->where, element,
-                       "mirror partner \"" + partnerName + "\" does not exist (name it with mirror=\"...\")");
+                       "mirror partner \"" + partnerLabel + "\" does not exist (name it with mirror=\"...\")");
     if (coordinates_[partner].kind != c.kind)
       throw InputError(cs->where, element,
-                       "mirror partner \"" + partnerName + "\" is not the same kind of axis (rotation/translation)");
+                       "mirror partner \"" + partnerLabel + "\" is not the same kind of axis (rotation/translation)");
     c.mirror = partner;
     if (cs->mirrorSign) {
       c.mirrorSign = *cs->mirrorSign;
@@ -214,7 +214,7 @@ void Model::buildMirrorMap() {
       throw InputError(cs->where, element,
                        "cannot derive the mirror sign: the mirrored axis " + formatVector(mirrored) +
                            " is not parallel to the axis " + formatVector(groundAxis(partner)) + " of \"" +
-                           partnerName + "\" at the default posture (give mirror_sign=\"+1\" or \"-1\")");
+                           partnerLabel + "\" at the default posture (give mirror_sign=\"+1\" or \"-1\")");
     }
   }
   for (int i = 0; i < numCoordinates(); ++i) {

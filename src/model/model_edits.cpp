@@ -181,12 +181,6 @@ T* findNamed(std::vector<T>& items, const std::string& name) {
   return nullptr;
 }
 
-// The left-right partner's name of a named element.
-template <class T>
-std::string partnerName(const T& item) {
-  return item.mirror ? *item.mirror : mirroredName(item.name);
-}
-std::string partnerName(const LinkSpec& link) { return mirroredName(link.name); }
 
 // The model's elements in the edits' own words (their keys name them so).
 const ModelElementWords kEditWords{"link", "joint", "coordinate", "muscle", "wrap", "contact", "motor", "gravity",

@@ -51,6 +51,11 @@ void checkLeftRight(const Model& model, const GaitRun& study, std::ostream* log)
           "\"error\" refuses them):\n";
   for (const std::string& d : differences) *log << "predgait: warning:   " << d << "\n";
 }
+// The study, its mesh checked: before the model is read, which can take long.
+const GaitRun& withMeshChecked(const GaitRun& study) {
+  if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
+  return study;
+}
 }  // namespace
 
 EditedModel editedModel(const GaitRun& study) {
@@ -62,12 +67,12 @@ EditedModel editedModel(const GaitRun& study) {
 }
 
 GaitRunSetup::GaitRunSetup(const GaitRun& study, std::ostream* log)
-    : GaitRunSetup(study, (study.meshIntervals < 2 ? EditedModel{} : editedModel(study)), GaitRunSetupOptions{}, log) {}
+    : GaitRunSetup(study, editedModel(withMeshChecked(study)), GaitRunSetupOptions{}, log) {}
 
 GaitRunSetup::GaitRunSetup(const GaitRun& study, EditedModel edited, const GaitRunSetupOptions& options,
                            std::ostream* log) {
   // The speed is checked by GaitProblem, which C++ users may build alone.
-  if (study.meshIntervals < 2) throw Error("gait study: a mesh needs at least 2 intervals");
+  withMeshChecked(study);
   GaitProblemSettings settings = std::move(edited.settings);
   model_ = std::make_unique<Model>(std::move(edited.spec));
   if (log)

@@ -22,12 +22,6 @@ int indexOf(const std::vector<T>& items, const std::string& name) {
   return -1;
 }
 
-template <class T>
-std::string partnerOf(const T& item) {
-  return item.mirror ? *item.mirror : mirroredName(item.name);
-}
-std::string partnerOf(const LinkSpec& link) { return mirroredName(link.name); }
-
 // The value of one target as the spec and settings hold it.
 double valueOf(const ParameterTarget& t, const ModelSpec& s, const gait::GaitProblemSettings& g) {
   const int e = t.element;
@@ -103,7 +97,7 @@ public:
     std::set<int> done;
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (done.count(static_cast<int>(i))) continue;
-      const int partner = indexOf(items, partnerOf(items[i]));
+      const int partner = indexOf(items, partnerName(items[i]));
       const int p = partner >= 0 ? partner : static_cast<int>(i);
       done.insert(static_cast<int>(i));
       done.insert(p);

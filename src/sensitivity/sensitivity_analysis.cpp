@@ -75,9 +75,7 @@ Evaluation evaluate(ocp::Transcription& t, const Eigen::VectorXd& x) {
 // ∇f + Jᵀλ.
 Eigen::VectorXd lagrangianGradient(const ocp::Transcription& t, const Evaluation& e, const Eigen::VectorXd& lambda) {
   Eigen::VectorXd r = e.gradient;
-  const std::vector<int>& rows = t.jacobianRows();
-  const std::vector<int>& cols = t.jacobianCols();
-  for (std::size_t k = 0; k < rows.size(); ++k) r[cols[k]] += e.jacobian[k] * lambda[rows[k]];
+  solver::addJacobianTransposeTimes(t, e.jacobian.data(), lambda.data(), r.data());
   return r;
 }
 
@@ -108,20 +106,30 @@ Activity classify(double value, double lower, double upper, double multiplierLow
   return Activity::Inactive;
 }
 
-// The active sets of a scaled NLP's state.
+// The active sets of a scaled NLP's state, with the bounds and the
+// constraint values (scaled) they were read from.
 struct ActiveSet {
+  Eigen::VectorXd xl, xu, gl, gu, g;
   std::vector<Activity> variables, rows;
   std::vector<bool> weakVariables, weakRows;
-  int weak = 0;
+  int numWeak() const {
+    return static_cast<int>(std::count(weakVariables.begin(), weakVariables.end(), true) +
+                            std::count(weakRows.begin(), weakRows.end(), true));
+  }
 };
 
 ActiveSet activeSetOf(ocp::Transcription& scaled, const solver::SolverState& st) {
   const int n = scaled.numVariables(), m = scaled.numConstraints();
-  Eigen::VectorXd xl(n), xu(n), gl(m), gu(m), g(m);
-  scaled.variableBounds(xl.data(), xu.data());
-  scaled.constraintBounds(gl.data(), gu.data());
-  scaled.constraints(st.x.data(), g.data());
   ActiveSet a;
+  a.xl.resize(n);
+  a.xu.resize(n);
+  a.gl.resize(m);
+  a.gu.resize(m);
+  a.g.resize(m);
+  scaled.variableBounds(a.xl.data(), a.xu.data());
+  scaled.constraintBounds(a.gl.data(), a.gu.data());
+  scaled.constraints(st.x.data(), a.g.data());
+  const Eigen::VectorXd &xl = a.xl, &xu = a.xu, &gl = a.gl, &gu = a.gu, &g = a.g;
   a.variables.resize(n);
   a.rows.resize(m);
   a.weakVariables.resize(n);
@@ -130,14 +138,12 @@ ActiveSet activeSetOf(ocp::Transcription& scaled, const solver::SolverState& st)
     bool weak = false;
     a.variables[j] = classify(st.x[j], xl[j], xu[j], st.zLower[j], st.zUpper[j], &weak);
     a.weakVariables[j] = weak;
-    a.weak += weak;
   }
   // Ipopt's sign: λ > 0 where the upper side of g holds it, λ < 0 the lower.
   for (int i = 0; i < m; ++i) {
     bool weak = false;
     a.rows[i] = classify(g[i], gl[i], gu[i], std::max(0.0, -st.lambda[i]), std::max(0.0, st.lambda[i]), &weak);
     a.weakRows[i] = weak;
-    a.weak += weak;
   }
   return a;
 }
@@ -321,10 +327,8 @@ SensitivityReport SensitivityAnalysis::analyse(const std::vector<ModelParameter>
   // holds its variable or row; a weakly active one moves as the barrier
   // lets it. All in the solver's scaled units.
   const solver::SolverState& st = I.state;
-  Eigen::VectorXd xl(n), xu(n), gl(m), gu(m), gs(m);
-  scaled.variableBounds(xl.data(), xu.data());
-  scaled.constraintBounds(gl.data(), gu.data());
-  scaled.constraints(st.x.data(), gs.data());
+  const Eigen::VectorXd &xl = I.active.xl, &xu = I.active.xu, &gl = I.active.gl, &gu = I.active.gu;
+  const Eigen::VectorXd& gs = I.active.g;
   Eigen::VectorXd sigmaLower = Eigen::VectorXd::Zero(n), sigmaUpper = Eigen::VectorXd::Zero(n);
   std::vector<int> freeIndex(n, -1), rowIndex(m, -1);
   std::vector<double> rowSide(m, 0.0);  // +1: the upper bound holds the row, -1: the lower, 0: an equality
@@ -355,7 +359,7 @@ SensitivityReport SensitivityAnalysis::analyse(const std::vector<ModelParameter>
   rep.kkt.heldVariables = n - nFree;
   rep.kkt.constraints = m;
   rep.kkt.activeConstraints = nRows;
-  rep.kkt.weaklyActive = I.active.weak;
+  rep.kkt.weaklyActive = I.active.numWeak();
   for (int j = 0; j < n; ++j)
     if (freeIndex[j] >= 0)
       rep.kkt.largestStationarityResidual = std::max(
@@ -459,7 +463,7 @@ SensitivityReport SensitivityAnalysis::analyse(const std::vector<ModelParameter>
       if (freeIndex[j] < 0) dxFixed[j] = dxl[j];
     const Eigen::VectorXd hFixed = hessian.times(dxFixed);
     Eigen::VectorXd jFixed = Eigen::VectorXd::Zero(m);
-    for (std::size_t k = 0; k < jr.size(); ++k) jFixed[jr[k]] += e0.jacobian[k] * dxFixed[jc[k]];
+    solver::addJacobianTimes(raw, e0.jacobian.data(), dxFixed.data(), jFixed.data());
     Eigen::MatrixXd rhs(nFree + nRows, 1);
     for (int j = 0; j < n; ++j)
       if (freeIndex[j] >= 0)
@@ -472,13 +476,14 @@ SensitivityReport SensitivityAnalysis::analyse(const std::vector<ModelParameter>
     // Iterative refinement against the exact matrix: the factorisation's
     // small pivot tolerance (Ipopt's) trades accuracy for speed.
     const double rhsNorm = std::max(1e-300, rhs.col(0).norm());
-    double kktResidual = (kkt.times(sol.col(0)) - rhs.col(0)).norm() / rhsNorm;
+    Eigen::MatrixXd residual = rhs - kkt.times(sol.col(0));
+    double kktResidual = residual.norm() / rhsNorm;
     for (int step = 0; step < kRefinementSteps && kktResidual > kKktResidualTarget; ++step) {
-      Eigen::MatrixXd correction = rhs - kkt.times(sol.col(0));
-      factorization.solve(correction);
-      sol += correction;
+      factorization.solve(residual);  // the correction, in place
+      sol += residual;
       const double before = kktResidual;
-      kktResidual = (kkt.times(sol.col(0)) - rhs.col(0)).norm() / rhsNorm;
+      residual = rhs - kkt.times(sol.col(0));
+      kktResidual = residual.norm() / rhsNorm;
       if (!(kktResidual < 0.5 * before)) break;  // stagnated
     }
     if (!(kktResidual <= kKktResidualTolerance))
@@ -517,7 +522,7 @@ SensitivityReport SensitivityAnalysis::analyse(const std::vector<ModelParameter>
       }
     }
     Eigen::VectorXd dgTotal = dg - db;  // along the tangent, on the row's side
-    for (std::size_t k = 0; k < jr.size(); ++k) dgTotal[jr[k]] += e0.jacobian[k] * dx[jc[k]];
+    solver::addJacobianTimes(raw, e0.jacobian.data(), dx.data(), dgTotal.data());
     for (int i = 0; i < m; ++i) {
       if (gl[i] == gu[i]) continue;
       if (rowIndex[i] >= 0) {

@@ -32,4 +32,16 @@ void Nlp::objectiveAtPerturbations(const double* z, const int* cols, const doubl
   }
 }
 
+void addJacobianTransposeTimes(const Nlp& nlp, const double* values, const double* v, double* out) {
+  const std::vector<int>& rows = nlp.jacobianRows();
+  const std::vector<int>& cols = nlp.jacobianCols();
+  for (std::size_t k = 0; k < rows.size(); ++k) out[cols[k]] += values[k] * v[rows[k]];
+}
+
+void addJacobianTimes(const Nlp& nlp, const double* values, const double* v, double* out) {
+  const std::vector<int>& rows = nlp.jacobianRows();
+  const std::vector<int>& cols = nlp.jacobianCols();
+  for (std::size_t k = 0; k < rows.size(); ++k) out[rows[k]] += values[k] * v[cols[k]];
+}
+
 }  // namespace predgait::solver

@@ -165,8 +165,7 @@ std::vector<DualResidual> largestDualResiduals(Nlp& nlp, const SolverState& stat
   nlp.gradient(state.x.data(), r.data());
   std::vector<double> values(nlp.jacobianRows().size());
   nlp.jacobian(state.x.data(), values.data());
-  for (size_t k = 0; k < values.size(); ++k)
-    r[nlp.jacobianCols()[k]] += values[k] * state.lambda[nlp.jacobianRows()[k]];
+  addJacobianTransposeTimes(nlp, values.data(), state.lambda.data(), r.data());
   r += state.zUpper - state.zLower;
   // Fixed variables are parameters to Ipopt (fixed_variable_treatment
   // make_parameter): they have no stationarity condition.

@@ -111,4 +111,13 @@ private:
 /// to themselves.
 std::string mirroredName(const std::string& name);
 
+/// The name of a model element's left-right partner: the mirror it names
+/// (CoordinateSpec, MuscleSpec, ContactSpec, MotorSpec::mirror), else the
+/// _l/_r name of its own. Links name no mirror: theirs is by name.
+template <class Spec>
+std::string partnerName(const Spec& element) {
+  return element.mirror ? *element.mirror : mirroredName(element.name);
+}
+inline std::string partnerName(const LinkSpec& link) { return mirroredName(link.name); }
+
 }  // namespace predgait

@@ -63,4 +63,9 @@ public:
                                         double* out);
 };
 
+/// out += Jᵀ v (n entries) and out += J v (m entries), J the NLP's
+/// Jacobian given by its pattern and `values` (numJacobianNonzeros()).
+void addJacobianTransposeTimes(const Nlp& nlp, const double* values, const double* v, double* out);
+void addJacobianTimes(const Nlp& nlp, const double* values, const double* v, double* out);
+
 }  // namespace predgait::solver
