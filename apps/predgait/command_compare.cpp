@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "commands.hpp"
 #include "predgait/core/error.hpp"
@@ -29,11 +28,7 @@ int runCompare(const Args& given) {
   if (const auto grf = takeOption(args, "--grf")) options.groundReactionsFile = *grf;
   if (const auto cycles = takeOption(args, "--cycles"))
     options.cycles = *cycles == "half" ? 0.5 : parsePositiveDouble(*cycles, "--cycles");
-  if (const auto list = takeOption(args, "--coordinates")) {
-    std::stringstream in(*list);
-    for (std::string name; std::getline(in, name, ',');)
-      if (!name.empty()) options.coordinates.push_back(name);
-  }
+  if (const auto list = takeOption(args, "--coordinates")) options.coordinates = commaSeparated(*list);
   if (takeFlag(args, "--no-swap")) options.allowSwap = false;
   if (const auto samples = takeOption(args, "--samples")) options.samples = parsePositiveInt(*samples, "--samples");
   const std::optional<std::string> out = takeOption(args, "--out");

@@ -2,7 +2,6 @@
 // solved run (docs/sensitivity.md).
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "commands.hpp"
 #include "predgait/core/error.hpp"
@@ -38,6 +37,7 @@ int runSensitivity(const Args& given) {
   int validateCount = 0;
   if (validate) validateCount = *validate == "all" ? -1 : parsePositiveInt(*validate, "--validate");
   const double step = validationStep ? parsePositiveDouble(*validationStep, "--validation-step") : 0.02;
+  const double tolerance = validationTol ? parsePositiveDouble(*validationTol, "--validation-tol") : 0.0;  // 0: the problem's
 
   const std::string folder = out ? *out : (std::filesystem::path(args[0]) / "sensitivity").string();
   if (!list) sensitivity::checkSensitivityDestination(folder);  // before any work
@@ -57,12 +57,7 @@ int runSensitivity(const Args& given) {
   } else {
     parameters = analysis.defaultParameters();
   }
-  if (metricList) {
-    options.metrics.clear();
-    std::stringstream in(*metricList);
-    for (std::string name; std::getline(in, name, ',');)
-      if (!name.empty()) options.metrics.push_back(name);
-  }
+  if (metricList) options.metrics = commaSeparated(*metricList);
   std::cerr << "predgait: " << parameters.size() << " parameters\n";
   const sensitivity::SensitivityReport report = analysis.analyse(parameters, options);
   std::vector<sensitivity::ValidationRun> validation;
@@ -72,8 +67,7 @@ int runSensitivity(const Args& given) {
     for (int k = 0; k < count; ++k) {
       const sensitivity::ModelParameter& p = parameters[order[k]];
       std::cerr << "predgait: validating " << p.name << " (re-solves at +-" << step << ")\n";
-      validation.push_back(
-          analysis.validate(p, report, step, validationTol ? parsePositiveDouble(*validationTol, "--validation-tol") : 0.0));
+      validation.push_back(analysis.validate(p, report, step, tolerance));
     }
   }
   sensitivity::writeSensitivityReport(report, validation, folder);

@@ -53,5 +53,7 @@ void checkOutputFile(const std::string& path, const std::string& signature, cons
 bool printedHelp(Args& args, const std::string& usage, const char* description = "");
 int parsePositiveInt(const std::string& text, const std::string& what);
 double parsePositiveDouble(const std::string& text, const std::string& what);
+/// The names of a comma-separated option value ("A,B,C"), empty ones left out.
+std::vector<std::string> commaSeparated(const std::string& text);
 
 }  // namespace predgait::cli

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -119,6 +120,14 @@ int parsePositiveInt(const std::string& text, const std::string& what) {
 double parsePositiveDouble(const std::string& text, const std::string& what) {
   return parsePositive<double>(text, what, [](const std::string& t, size_t* used) { return std::stod(t, used); },
                                "number");
+}
+
+std::vector<std::string> commaSeparated(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string name; std::getline(in, name, ',');)
+    if (!name.empty()) out.push_back(name);
+  return out;
 }
 
 }  // namespace predgait::cli

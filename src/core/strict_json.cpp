@@ -370,4 +370,6 @@ JsonValue JsonValue::operator[](size_t i) const {
   return child(element, path_ + "[" + std::to_string(i) + "]");
 }
 
+nlohmann::json numberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
 }  // namespace predgait

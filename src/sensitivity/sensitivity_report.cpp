@@ -13,6 +13,7 @@
 
 #include "predgait/core/atomic_file.hpp"
 #include "predgait/core/error.hpp"
+#include "predgait/core/strict_json.hpp"
 #include "predgait/core/text_numbers.hpp"
 #include "predgait/io/svg_plot.hpp"
 
@@ -23,8 +24,6 @@ namespace {
 // Bars in the chart, and metrics beside the objective in it.
 constexpr int kChartParameters = 25;
 constexpr int kChartMetrics = 2;
-
-nlohmann::json numberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 std::string significant(double x, int digits = 3) {
   if (!std::isfinite(x)) return "–";

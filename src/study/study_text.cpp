@@ -94,7 +94,6 @@ std::string settingOf(const StudyRun& run, const std::string& key) {
   return "";
 }
 
-nlohmann::json numberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 double numberOr(const std::string& jsonText, double fallback) {
   if (jsonText.empty()) return fallback;

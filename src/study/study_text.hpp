@@ -43,8 +43,8 @@ std::string numberCell(double x);
 std::string settingCell(const std::string& jsonText);
 /// The JSON text `run` sets `key` to, or "".
 std::string settingOf(const StudyRun& run, const std::string& key);
-/// A number as JSON, null where it is not finite (JSON has no nan).
-nlohmann::json numberOrNull(double x);
+/// A number as JSON, null where it is not finite (core/strict_json.hpp).
+using predgait::numberOrNull;
 /// The number a JSON text holds, or `fallback`.
 double numberOr(const std::string& jsonText, double fallback);
 /// One unlabelled panel of a single line, y against x.

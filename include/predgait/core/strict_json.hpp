@@ -141,4 +141,8 @@ private:
   int line_;
 };
 
+/// A number as JSON for the files predgait writes: null where it is not
+/// finite (JSON has no nan or inf).
+nlohmann::json numberOrNull(double x);
+
 }  // namespace predgait
